@@ -1,0 +1,2 @@
+add_executable(01_clearance 01_clearance.cpp)
+target_link_libraries(01_clearance PRIVATE chairnav::chairnav)

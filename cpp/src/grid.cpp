@@ -1,0 +1,160 @@
+#include "chairnav/grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "chairnav/errors.hpp"
+#include "chairnav/world.hpp"
+
+namespace chairnav {
+
+std::string to_string(const Cell& c) {
+  return "(" + std::to_string(c.row) + ", " + std::to_string(c.col) + ")";
+}
+
+namespace {
+void check_shape(int rows, int cols, double resolution, const Vec2& origin) {
+  if (rows <= 0 || cols <= 0) {
+    throw InvalidArgument("grid shape must be positive, got " + std::to_string(rows) + "x" +
+                          std::to_string(cols));
+  }
+  require_positive(resolution, "resolution");
+  require_finite(origin.x(), "origin x");
+  require_finite(origin.y(), "origin y");
+}
+}  // namespace
+
+OccupancyGrid::OccupancyGrid(int rows, int cols, double resolution, const Vec2& origin)
+    : rows_(rows), cols_(cols), resolution_(resolution), origin_(origin) {
+  check_shape(rows, cols, resolution, origin);
+  cells_.assign(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), 0);
+}
+
+OccupancyGrid::OccupancyGrid(int rows, int cols, std::vector<std::uint8_t> blocked,
+                             double resolution, const Vec2& origin)
+    : rows_(rows), cols_(cols), resolution_(resolution), origin_(origin) {
+  check_shape(rows, cols, resolution, origin);
+  const std::size_t expected = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  if (blocked.size() != expected) {
+    throw InvalidArgument("blocked flags have " + std::to_string(blocked.size()) +
+                          " entries, expected " + std::to_string(rows) + "x" +
+                          std::to_string(cols) + " = " + std::to_string(expected));
+  }
+  cells_ = std::move(blocked);
+}
+
+void OccupancyGrid::check_in_bounds(const Cell& c, const char* what) const {
+  if (!in_bounds(c)) {
+    throw InvalidArgument(std::string(what) + " " + to_string(c) + " is outside the " +
+                          std::to_string(rows_) + "x" + std::to_string(cols_) + " grid");
+  }
+}
+
+bool OccupancyGrid::is_blocked(const Cell& c) const {
+  check_in_bounds(c);
+  return cells_[index(c)] != 0;
+}
+
+void OccupancyGrid::set_blocked(const Cell& c, bool blocked) {
+  check_in_bounds(c);
+  cells_[index(c)] = blocked ? 1 : 0;
+}
+
+std::size_t OccupancyGrid::blocked_count() const {
+  return static_cast<std::size_t>(std::count_if(cells_.begin(), cells_.end(),
+                                                [](std::uint8_t v) { return v != 0; }));
+}
+
+Vec2 OccupancyGrid::cell_center(const Cell& c) const {
+  return {origin_.x() + (c.col + 0.5) * resolution_, origin_.y() + (c.row + 0.5) * resolution_};
+}
+
+Cell OccupancyGrid::world_to_cell(const Vec2& p) const {
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+    throw InvalidArgument("point must be finite, got (" + detail::fmt(p.x()) + ", " +
+                          detail::fmt(p.y()) + ")");
+  }
+  return {static_cast<int>(std::floor((p.y() - origin_.y()) / resolution_)),
+          static_cast<int>(std::floor((p.x() - origin_.x()) / resolution_))};
+}
+
+Aabb2 OccupancyGrid::bounds() const {
+  return {origin_, origin_ + Vec2(cols_ * resolution_, rows_ * resolution_)};
+}
+
+OccupancyGrid OccupancyGrid::inflated(double radius) const {
+  require_non_negative(radius, "inflation radius");
+  OccupancyGrid out = *this;
+  if (radius == 0.0) return out;
+  // Offsets (dr, dc) whose cell centre is within `radius` of the square of cell (0, 0).
+  const int reach = static_cast<int>(std::ceil(radius / resolution_ + 0.5));
+  const double r2 = radius * radius * (1.0 + 1e-12);
+  std::vector<std::pair<int, int>> kernel;
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const double dx = std::max(0.0, std::abs(dc) - 0.5) * resolution_;
+      const double dy = std::max(0.0, std::abs(dr) - 0.5) * resolution_;
+      if (dx * dx + dy * dy <= r2) kernel.emplace_back(dr, dc);
+    }
+  }
+  auto blocked = [&](int r, int c) { return cells_[r * cols_ + c] != 0; };
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      if (!blocked(r, c)) continue;
+      // The region within `radius` of a blocked area is reached first from its boundary cells,
+      // so interior cells need no stamping.
+      const bool boundary = (r > 0 && !blocked(r - 1, c)) || (r + 1 < rows_ && !blocked(r + 1, c)) ||
+                            (c > 0 && !blocked(r, c - 1)) || (c + 1 < cols_ && !blocked(r, c + 1));
+      if (!boundary) continue;
+      for (const auto& [dr, dc] : kernel) {
+        const int rr = r + dr, cc = c + dc;
+        if (rr >= 0 && rr < rows_ && cc >= 0 && cc < cols_) out.cells_[rr * cols_ + cc] = 1;
+      }
+    }
+  }
+  return out;
+}
+
+OccupancyGrid OccupancyGrid::from_world(const World& world, const Aabb2& bounds, double resolution,
+                                        bool known_only) {
+  require_positive(resolution, "resolution");
+  for (double v : {bounds.min.x(), bounds.min.y(), bounds.max.x(), bounds.max.y()}) {
+    require_finite(v, "bounds");
+  }
+  if (!(bounds.max.x() > bounds.min.x()) || !(bounds.max.y() > bounds.min.y())) {
+    throw InvalidArgument("bounds must have max > min, got x (" + detail::fmt(bounds.min.x()) +
+                          ", " + detail::fmt(bounds.max.x()) + "), y (" +
+                          detail::fmt(bounds.min.y()) + ", " + detail::fmt(bounds.max.y()) + ")");
+  }
+  // Round up to whole cells, forgiving floating-point noise (16 / 1.0 must give 16, not 17).
+  const int cols = static_cast<int>(std::ceil((bounds.max.x() - bounds.min.x()) / resolution - 1e-9));
+  const int rows = static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y()) / resolution - 1e-9));
+  OccupancyGrid grid(rows, cols, resolution, bounds.min);
+  const ObstacleFilter filter = known_only ? ObstacleFilter::KnownOnly : ObstacleFilter::All;
+  // Each cell is tested as a box footprint shrunk by a hair, so an obstacle that only touches a
+  // cell's edge leaves it free while any real overlap (FCL collision) blocks it.
+  const double shrink = 1e-6 * resolution;
+  const Footprint cell = Footprint::rectangle(resolution - 2 * shrink, resolution - 2 * shrink, 0.0);
+  for (const auto& o : world.obstacles()) {
+    if (known_only && !o.known) continue;
+    const Cell lo = grid.world_to_cell(o.aabb.min);
+    const Cell hi = grid.world_to_cell(o.aabb.max);
+    for (int r = std::max(0, lo.row); r <= std::min(rows - 1, hi.row); ++r) {
+      for (int c = std::max(0, lo.col); c <= std::min(cols - 1, hi.col); ++c) {
+        if (grid.cells_[r * cols + c]) continue;
+        const Vec2 p = grid.cell_center({r, c});
+        if (o.contains(p)) {
+          grid.cells_[r * cols + c] = 1;
+          continue;
+        }
+        const Aabb2 box{p - Vec2(0.5 * resolution - shrink, 0.5 * resolution - shrink),
+                        p + Vec2(0.5 * resolution - shrink, 0.5 * resolution - shrink)};
+        if (!box.overlaps(o.aabb)) continue;
+        if (world.collides(cell, Pose2(p.x(), p.y(), 0.0), filter)) grid.cells_[r * cols + c] = 1;
+      }
+    }
+  }
+  return grid;
+}
+
+}  // namespace chairnav

@@ -1,0 +1,71 @@
+#include "chairnav/kinematics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "chairnav/errors.hpp"
+
+namespace chairnav {
+
+void UnicycleLimits::validate() const {
+  require_positive(max_linear_velocity, "max_linear_velocity");
+  require_positive(max_angular_velocity, "max_angular_velocity");
+  // Acceleration limits may be infinite (off) but must be positive and not NaN.
+  if (std::isnan(max_linear_acceleration) || !(max_linear_acceleration > 0.0)) {
+    throw InvalidArgument("max_linear_acceleration must be positive, got " +
+                          detail::fmt(max_linear_acceleration));
+  }
+  if (std::isnan(max_angular_acceleration) || !(max_angular_acceleration > 0.0)) {
+    throw InvalidArgument("max_angular_acceleration must be positive, got " +
+                          detail::fmt(max_angular_acceleration));
+  }
+}
+
+Unicycle::Unicycle(const UnicycleLimits& limits) : limits_(limits) { limits_.validate(); }
+
+Command Unicycle::clamp(const Command& c) const {
+  require_finite(c.v, "v");
+  require_finite(c.w, "w");
+  return {std::clamp(c.v, 0.0, limits_.max_linear_velocity),
+          std::clamp(c.w, -limits_.max_angular_velocity, limits_.max_angular_velocity)};
+}
+
+Command Unicycle::limit(const Command& desired, const Command& previous, double dt) const {
+  require_positive(dt, "dt");
+  Command out = clamp(desired);
+  const Command prev = clamp(previous);
+  const double dv = limits_.max_linear_acceleration * dt;
+  const double dw = limits_.max_angular_acceleration * dt;
+  out.v = std::clamp(out.v, prev.v - dv, prev.v + dv);
+  out.w = std::clamp(out.w, prev.w - dw, prev.w + dw);
+  return out;
+}
+
+Pose2 Unicycle::step(const Pose2& pose, const Command& command, double dt,
+                     Integration integration) const {
+  pose.validate();
+  require_positive(dt, "dt");
+  const Command c = clamp(command);
+  return integration == Integration::Euler ? step_euler(pose, c.v, c.w, dt)
+                                           : step_exact(pose, c.v, c.w, dt);
+}
+
+Pose2 Unicycle::step_euler(const Pose2& p, double v, double w, double dt) {
+  return {p.x + v * std::cos(p.theta) * dt, p.y + v * std::sin(p.theta) * dt,
+          wrap_angle(p.theta + w * dt)};
+}
+
+Pose2 Unicycle::step_exact(const Pose2& p, double v, double w, double dt) {
+  const double dtheta = w * dt;
+  if (std::abs(dtheta) < 1e-9) {
+    // Second-order expansion of the arc avoids dividing by a vanishing w.
+    const double mid = p.theta + 0.5 * dtheta;
+    return {p.x + v * dt * std::cos(mid), p.y + v * dt * std::sin(mid), wrap_angle(p.theta + dtheta)};
+  }
+  const double r = v / w;
+  const double th1 = p.theta + dtheta;
+  return {p.x + r * (std::sin(th1) - std::sin(p.theta)), p.y - r * (std::cos(th1) - std::cos(p.theta)),
+          wrap_angle(th1)};
+}
+
+}  // namespace chairnav

@@ -1,0 +1,523 @@
+#include "chairnav/world.hpp"
+
+#include <fcl/fcl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "chairnav/errors.hpp"
+
+namespace chairnav {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Planar shapes become z-prisms of one common height centred on z = 0, so every closest pair of
+// points can be taken at z = 0 and FCL's 3-D distance is the planar distance. The heights must be
+// equal: with unequal prisms libccd's GJK (FCL 0.7) stops early and over-reports the distance by
+// up to a metre (seen in World.RandomPointAndRectangleDistancesMatchReference). A penetration
+// deeper than the height could be resolved along z instead; any overlap still reports <= 0.
+constexpr double kObstacleHeight = 1.0;  // [m]
+constexpr double kFootprintHeight = kObstacleHeight;
+
+fcl::Transform3d planar_transform(const Vec2& p, double angle) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  tf.translation() << p.x(), p.y(), 0.0;
+  return tf;
+}
+
+void check_point(const Vec2& p, const char* what) {
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
+    throw InvalidArgument(std::string(what) + " must be finite, got (" + detail::fmt(p.x()) + ", " +
+                          detail::fmt(p.y()) + ")");
+  }
+}
+
+Aabb2 aabb_of(const std::vector<Vec2>& pts) {
+  Aabb2 box{pts.front(), pts.front()};
+  for (const auto& p : pts) {
+    box.min = box.min.cwiseMin(p);
+    box.max = box.max.cwiseMax(p);
+  }
+  return box;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> footprint_geometry(const Footprint& fp) {
+  if (fp.shape() == Footprint::Shape::Circle) return std::make_shared<fcl::Sphered>(fp.radius());
+  return std::make_shared<fcl::Boxd>(fp.length(), fp.width(), kFootprintHeight);
+}
+
+fcl::Transform3d footprint_transform(const Footprint& fp, const Pose2& pose) {
+  return planar_transform(fp.center(pose), pose.theta);
+}
+
+// Distance from point p to an axis-aligned box (0 inside).
+double point_aabb_distance(const Vec2& p, const Aabb2& b) {
+  const double dx = std::max({b.min.x() - p.x(), 0.0, p.x() - b.max.x()});
+  const double dy = std::max({b.min.y() - p.y(), 0.0, p.y() - b.max.y()});
+  return std::hypot(dx, dy);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Obstacle: closed-form point and ray tests (FCL 0.7 has no ray query).
+
+bool Obstacle::contains(const Vec2& p) const {
+  if (shape == Shape::Circle) return (p - center).squaredNorm() <= radius * radius;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = vertices[i];
+    const Vec2& b = vertices[(i + 1) % n];
+    if (cross2(b - a, p - a) < -1e-12) return false;
+  }
+  return true;
+}
+
+double Obstacle::ray_intersect(const Vec2& origin, const Vec2& dir, double max_range) const {
+  if (shape == Shape::Circle) {
+    const Vec2 m = origin - center;
+    const double c = m.squaredNorm() - radius * radius;
+    if (c <= 0.0) return 0.0;
+    const double b = m.dot(dir);
+    const double disc = b * b - c;
+    if (b > 0.0 || disc < 0.0) return -1.0;
+    const double t = -b - std::sqrt(disc);
+    return t <= max_range ? t : -1.0;
+  }
+  // Cyrus-Beck clipping of the segment against the convex polygon's half-planes.
+  double t_enter = 0.0, t_exit = max_range;
+  const std::size_t n = vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = vertices[i];
+    const Vec2 edge = vertices[(i + 1) % n] - a;
+    const Vec2 outward(edge.y(), -edge.x());  // CCW polygon: right-hand normal points out
+    const double num = outward.dot(origin - a);  // > 0 outside this half-plane
+    const double den = outward.dot(dir);
+    if (std::abs(den) < 1e-15) {
+      if (num > 0.0) return -1.0;
+      continue;
+    }
+    const double t = -num / den;
+    if (den < 0.0) {
+      t_enter = std::max(t_enter, t);
+    } else {
+      t_exit = std::min(t_exit, t);
+    }
+    if (t_enter > t_exit) return -1.0;
+  }
+  return t_enter;
+}
+
+// ---------------------------------------------------------------------------------------------
+// World
+
+struct World::Impl {
+  std::vector<Obstacle> obstacles;
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> geometries;
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+  fcl::DynamicAABBTreeCollisionManagerd all;
+  fcl::DynamicAABBTreeCollisionManagerd known;
+
+  fcl::DynamicAABBTreeCollisionManagerd& manager(ObstacleFilter f) {
+    return f == ObstacleFilter::All ? all : known;
+  }
+  const fcl::DynamicAABBTreeCollisionManagerd& manager(ObstacleFilter f) const {
+    return f == ObstacleFilter::All ? all : known;
+  }
+
+  int add(Obstacle o) {
+    std::shared_ptr<fcl::CollisionGeometryd> geom;
+    fcl::Transform3d tf = fcl::Transform3d::Identity();
+    if (o.shape == Obstacle::Shape::Box) {
+      geom = std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(), kObstacleHeight);
+      tf = planar_transform(o.center, o.angle);
+    } else if (o.shape == Obstacle::Shape::Circle) {
+      geom = std::make_shared<fcl::Cylinderd>(o.radius, kObstacleHeight);
+      tf = planar_transform(o.center, 0.0);
+    } else {
+      // Convex prism around the vertex mean: n top + n bottom vertices, 2 caps + n side quads.
+      const int n = static_cast<int>(o.vertices.size());
+      auto verts = std::make_shared<std::vector<fcl::Vector3d>>();
+      for (int k = 0; k < 2; ++k) {
+        const double z = (k == 0 ? 0.5 : -0.5) * kObstacleHeight;
+        for (const auto& v : o.vertices) verts->emplace_back(v.x() - o.center.x(), v.y() - o.center.y(), z);
+      }
+      auto faces = std::make_shared<std::vector<int>>();
+      faces->push_back(n);
+      for (int i = 0; i < n; ++i) faces->push_back(i);  // top, CCW seen from +z
+      faces->push_back(n);
+      for (int i = n - 1; i >= 0; --i) faces->push_back(n + i);  // bottom, CCW seen from -z
+      for (int i = 0; i < n; ++i) {
+        const int j = (i + 1) % n;
+        faces->insert(faces->end(), {4, i, n + i, n + j, j});
+      }
+      geom = std::make_shared<fcl::Convexd>(verts, n + 2, faces);
+      tf = planar_transform(o.center, 0.0);
+    }
+    const int index = static_cast<int>(obstacles.size());
+    auto obj = std::make_unique<fcl::CollisionObjectd>(geom, tf);
+    obj->computeAABB();
+    obj->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(index)));
+    all.registerObject(obj.get());
+    all.update();
+    if (o.known) {
+      known.registerObject(obj.get());
+      known.update();
+    }
+    obstacles.push_back(std::move(o));
+    geometries.push_back(std::move(geom));
+    objects.push_back(std::move(obj));
+    return index;
+  }
+};
+
+namespace {
+
+int index_of(const fcl::CollisionObjectd* o) {
+  return static_cast<int>(reinterpret_cast<std::intptr_t>(o->getUserData()));
+}
+
+fcl::DistanceRequestd distance_request(bool nearest_points) {
+  fcl::DistanceRequestd req;
+  req.enable_nearest_points = nearest_points;
+  req.enable_signed_distance = true;
+  req.distance_tolerance = 1e-9;
+  return req;
+}
+
+// One exact FCL pair query between the footprint and an obstacle.
+DistanceResult exact_distance(const fcl::CollisionGeometryd& fp_geom, const fcl::Transform3d& fp_tf,
+                              const fcl::CollisionObjectd& obj, const fcl::DistanceRequestd& req) {
+  fcl::DistanceResultd res;
+  fcl::distance(&fp_geom, fp_tf, obj.collisionGeometry().get(), obj.getTransform(), req, res);
+  DistanceResult out;
+  out.distance = res.min_distance;
+  out.point_on_footprint = res.nearest_points[0].head<2>();
+  out.point_on_obstacle = res.nearest_points[1].head<2>();
+  out.obstacle = index_of(&obj);
+  return out;
+}
+
+struct DistanceData {
+  const fcl::CollisionObjectd* query;
+  fcl::DistanceRequestd request;
+  DistanceResult best;
+};
+
+bool distance_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata,
+                       double& dist) {
+  auto* data = static_cast<DistanceData*>(cdata);
+  const fcl::CollisionObjectd* other = o1 == data->query ? o2 : o1;
+  DistanceResult r = exact_distance(*data->query->collisionGeometry(), data->query->getTransform(),
+                                    *other, data->request);
+  if (r.obstacle >= 0 && (data->best.obstacle < 0 || r.distance < data->best.distance)) {
+    data->best = r;
+  }
+  dist = data->best.distance;
+  return false;  // keep going: the tree prunes by `dist`
+}
+
+struct CollideData {
+  const fcl::CollisionObjectd* query;
+  bool hit{false};
+};
+
+bool collide_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* data = static_cast<CollideData*>(cdata);
+  fcl::CollisionRequestd req;
+  fcl::CollisionResultd res;
+  if (fcl::collide(o1, o2, req, res) > 0) data->hit = true;
+  return data->hit;  // true stops the traversal
+}
+
+struct RegionData {
+  const fcl::CollisionObjectd* query;
+  std::vector<int>* out;
+};
+
+bool region_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* data = static_cast<RegionData*>(cdata);
+  data->out->push_back(index_of(o1 == data->query ? o2 : o1));
+  return false;
+}
+
+struct RayData {
+  const fcl::CollisionObjectd* query;
+  const std::vector<Obstacle>* obstacles;
+  Vec2 origin, dir;
+  double best;
+  int index{-1};
+};
+
+bool ray_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* cdata) {
+  auto* data = static_cast<RayData*>(cdata);
+  const int i = index_of(o1 == data->query ? o2 : o1);
+  const double t = (*data->obstacles)[i].ray_intersect(data->origin, data->dir, data->best);
+  if (t >= 0.0 && (data->index < 0 || t < data->best)) {
+    data->best = t;
+    data->index = i;
+  }
+  return false;
+}
+
+// A query object whose AABB is `region` (the broadphase compares bounding boxes only).
+std::unique_ptr<fcl::CollisionObjectd> region_object(const Aabb2& region) {
+  const Vec2 size = (region.max - region.min).cwiseMax(Vec2(1e-9, 1e-9));
+  auto box = std::make_shared<fcl::Boxd>(size.x(), size.y(), kObstacleHeight);
+  auto obj = std::make_unique<fcl::CollisionObjectd>(
+      box, planar_transform(0.5 * (region.min + region.max), 0.0));
+  obj->computeAABB();
+  return obj;
+}
+
+}  // namespace
+
+World::World() : impl_(std::make_unique<Impl>()) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+World::World(const World& other) : impl_(std::make_unique<Impl>()) {
+  for (const auto& o : other.impl_->obstacles) impl_->add(o);
+}
+
+World& World::operator=(const World& other) {
+  if (this != &other) {
+    World copy(other);
+    *this = std::move(copy);
+  }
+  return *this;
+}
+
+int World::add_box(const Vec2& center, const Vec2& size, double angle, bool known) {
+  check_point(center, "box center");
+  require_positive(size.x(), "box size x");
+  require_positive(size.y(), "box size y");
+  require_finite(angle, "box angle");
+  Obstacle o;
+  o.shape = Obstacle::Shape::Box;
+  o.center = center;
+  o.size = size;
+  o.angle = wrap_angle(angle);
+  o.known = known;
+  const Pose2 pose(center.x(), center.y(), o.angle);
+  const double hx = 0.5 * size.x(), hy = 0.5 * size.y();
+  o.vertices = {pose.transform({-hx, -hy}), pose.transform({hx, -hy}), pose.transform({hx, hy}),
+                pose.transform({-hx, hy})};
+  o.aabb = aabb_of(o.vertices);
+  return impl_->add(std::move(o));
+}
+
+int World::add_circle(const Vec2& center, double radius, bool known) {
+  check_point(center, "circle center");
+  require_positive(radius, "circle radius");
+  Obstacle o;
+  o.shape = Obstacle::Shape::Circle;
+  o.center = center;
+  o.radius = radius;
+  o.known = known;
+  o.aabb = {center - Vec2(radius, radius), center + Vec2(radius, radius)};
+  return impl_->add(std::move(o));
+}
+
+int World::add_polygon(const std::vector<Vec2>& vertices, bool known) {
+  if (vertices.size() < 3) {
+    throw InvalidArgument("polygon needs at least 3 vertices, got " +
+                          std::to_string(vertices.size()));
+  }
+  for (const auto& v : vertices) check_point(v, "polygon vertex");
+  std::vector<Vec2> verts = vertices;
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < verts.size(); ++i) {
+    area2 += cross2(verts[i], verts[(i + 1) % verts.size()]);
+  }
+  if (area2 < 0.0) std::reverse(verts.begin(), verts.end());
+  const std::size_t n = verts.size();
+  const double scale = std::max(1e-12, std::abs(area2));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = verts[i];
+    const Vec2& b = verts[(i + 1) % n];
+    const Vec2& c = verts[(i + 2) % n];
+    if (cross2(b - a, c - b) <= 1e-12 * scale) {
+      throw InvalidArgument("polygon is not strictly convex at vertex " +
+                            std::to_string((i + 1) % n) + " (" + detail::fmt(b.x()) + ", " +
+                            detail::fmt(b.y()) + ")");
+    }
+  }
+  // A strictly convex polygon turns through exactly 2*pi; more means it winds around twice.
+  double turn = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = verts[(i + 1) % n] - verts[i];
+    const Vec2 e2 = verts[(i + 2) % n] - verts[(i + 1) % n];
+    turn += std::atan2(cross2(e1, e2), e1.dot(e2));
+  }
+  if (turn > 2.0 * 3.14159265358979323846 + 1e-6) {
+    throw InvalidArgument("polygon is not convex: its boundary crosses itself");
+  }
+  Obstacle o;
+  o.shape = Obstacle::Shape::Polygon;
+  o.center = Vec2::Zero();
+  for (const auto& v : verts) o.center += v;
+  o.center /= static_cast<double>(n);
+  o.vertices = std::move(verts);
+  o.known = known;
+  o.aabb = aabb_of(o.vertices);
+  return impl_->add(std::move(o));
+}
+
+std::size_t World::size() const { return impl_->obstacles.size(); }
+
+const Obstacle& World::obstacle(int index) const {
+  if (index < 0 || index >= static_cast<int>(impl_->obstacles.size())) {
+    throw InvalidArgument("obstacle index " + std::to_string(index) + " is out of range for " +
+                          std::to_string(impl_->obstacles.size()) + " obstacles");
+  }
+  return impl_->obstacles[index];
+}
+
+const std::vector<Obstacle>& World::obstacles() const { return impl_->obstacles; }
+
+World World::filtered(ObstacleFilter filter) const {
+  World out;
+  for (const auto& o : impl_->obstacles) {
+    if (filter == ObstacleFilter::All || o.known) out.impl_->add(o);
+  }
+  return out;
+}
+
+DistanceResult World::nearest(const Footprint& footprint, const Pose2& pose,
+                              ObstacleFilter filter) const {
+  pose.validate();
+  DistanceResult none;
+  none.distance = kInf;
+  const auto& mgr = impl_->manager(filter);
+  if (mgr.empty()) return none;
+  fcl::CollisionObjectd query(footprint_geometry(footprint), footprint_transform(footprint, pose));
+  query.computeAABB();
+  DistanceData data{&query, distance_request(true), none};
+  const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(mgr).distance(&query, &data,
+                                                                   distance_callback);
+  return data.best;
+}
+
+bool World::collides(const Footprint& footprint, const Pose2& pose, ObstacleFilter filter) const {
+  pose.validate();
+  const auto& mgr = impl_->manager(filter);
+  if (mgr.empty()) return false;
+  fcl::CollisionObjectd query(footprint_geometry(footprint), footprint_transform(footprint, pose));
+  query.computeAABB();
+  CollideData data{&query};
+  const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(mgr).collide(&query, &data, collide_callback);
+  return data.hit;
+}
+
+DistanceResult World::distance_to(int index, const Footprint& footprint, const Pose2& pose) const {
+  pose.validate();
+  obstacle(index);  // range check
+  auto geom = footprint_geometry(footprint);
+  return exact_distance(*geom, footprint_transform(footprint, pose), *impl_->objects[index],
+                        distance_request(true));
+}
+
+RayHit World::ray_cast(const Vec2& origin, double angle, double max_range,
+                       ObstacleFilter filter) const {
+  check_point(origin, "ray origin");
+  require_finite(angle, "ray angle");
+  require_positive(max_range, "max_range");
+  const Vec2 dir(std::cos(angle), std::sin(angle));
+  RayHit hit;
+  hit.range = max_range;
+  hit.point = origin + max_range * dir;
+  const auto& mgr = impl_->manager(filter);
+  if (mgr.empty()) return hit;
+  const Vec2 end = origin + max_range * dir;
+  auto query = region_object({origin.cwiseMin(end), origin.cwiseMax(end)});
+  RayData data{query.get(), &impl_->obstacles, origin, dir, max_range};
+  const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(mgr).collide(query.get(), &data, ray_callback);
+  if (data.index >= 0) {
+    hit.hit = true;
+    hit.range = data.best;
+    hit.point = origin + data.best * dir;
+    hit.obstacle = data.index;
+  }
+  return hit;
+}
+
+void World::query_region(const Aabb2& region, ObstacleFilter filter, std::vector<int>& out) const {
+  out.clear();
+  check_point(region.min, "region min");
+  check_point(region.max, "region max");
+  const auto& mgr = impl_->manager(filter);
+  if (mgr.empty()) return;
+  auto query = region_object(region);
+  RegionData data{query.get(), &out};
+  const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(mgr).collide(query.get(), &data,
+                                                                  region_callback);
+  std::sort(out.begin(), out.end());  // deterministic order whatever the tree's shape
+}
+
+// ---------------------------------------------------------------------------------------------
+// ClearanceQuery
+
+struct ClearanceQuery::Impl {
+  std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  fcl::DistanceRequestd request = distance_request(false);
+  const World* world{nullptr};
+  std::vector<int> indices;
+  std::vector<Aabb2> boxes;
+  mutable std::vector<double> bounds;  // scratch: lower bound per gathered obstacle
+};
+
+ClearanceQuery::ClearanceQuery(const Footprint& footprint, ObstacleFilter filter)
+    : footprint_(footprint), filter_(filter), impl_(std::make_unique<Impl>()) {
+  impl_->geometry = footprint_geometry(footprint);
+}
+
+ClearanceQuery::~ClearanceQuery() = default;
+ClearanceQuery::ClearanceQuery(ClearanceQuery&&) noexcept = default;
+ClearanceQuery& ClearanceQuery::operator=(ClearanceQuery&&) noexcept = default;
+
+void ClearanceQuery::gather(const World& world, const Aabb2& region) {
+  impl_->world = &world;
+  world.query_region(region, filter_, impl_->indices);
+  impl_->boxes.clear();
+  for (int i : impl_->indices) impl_->boxes.push_back(world.obstacles()[i].aabb);
+  impl_->bounds.resize(impl_->indices.size());
+}
+
+std::size_t ClearanceQuery::gathered() const { return impl_->indices.size(); }
+
+double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
+  const std::size_t n = impl_->indices.size();
+  if (n == 0) return kInf;
+  // Lower bound per obstacle: distance from the footprint's bounding disc to the obstacle's box.
+  const Vec2 c = footprint_.center(pose);
+  const double r = footprint_.circumradius();
+  std::size_t first = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    impl_->bounds[k] = point_aabb_distance(c, impl_->boxes[k]) - r;
+    if (impl_->bounds[k] < impl_->bounds[first]) first = k;
+  }
+  if (impl_->bounds[first] >= cap) return kInf;
+  const fcl::Transform3d tf = footprint_transform(footprint_, pose);
+  const auto& objects = impl_->world->impl_->objects;
+  double best = kInf;
+  auto visit = [&](std::size_t k) {
+    fcl::DistanceResultd res;
+    fcl::distance(impl_->geometry.get(), tf, objects[impl_->indices[k]]->collisionGeometry().get(),
+                  objects[impl_->indices[k]]->getTransform(), impl_->request, res);
+    best = std::min(best, res.min_distance);
+  };
+  visit(first);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k != first && impl_->bounds[k] < std::min(best, cap)) visit(k);
+  }
+  return best < cap ? best : kInf;
+}
+
+}  // namespace chairnav

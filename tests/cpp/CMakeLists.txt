@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per unit; every TEST is its own ctest entry.
+set(CHAIRNAV_TEST_UNITS
+  geometry
+  footprint
+  world
+  grid
+  kinematics
+  dstar_lite
+  waypoints
+  pso
+  local_planners
+  sensor
+  metrics
+  navigator
+)
+
+foreach(unit IN LISTS CHAIRNAV_TEST_UNITS)
+  add_executable(test_${unit} test_${unit}.cpp)
+  target_link_libraries(test_${unit} PRIVATE chairnav::chairnav GTest::gtest GTest::gtest_main)
+  target_compile_options(test_${unit} PRIVATE -Wall -Wextra -Wpedantic)
+  gtest_discover_tests(test_${unit} DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "chairnav/errors.hpp"
+#include "chairnav/grid.hpp"
+#include "chairnav/world.hpp"
+
+using namespace chairnav;
+
+TEST(Grid, WorldCellRoundTrip) {
+  const OccupancyGrid g(17, 17, 1.0, {-8.5, -8.5});
+  // The paper's grid: cell centres on integer coordinates.
+  EXPECT_NEAR(g.cell_center({0, 0}).x(), -8.0, 1e-12);
+  EXPECT_NEAR(g.cell_center({8, 8}).x(), 0.0, 1e-12);
+  EXPECT_EQ(g.world_to_cell({0.0, -6.0}), (Cell{2, 8}));
+  std::mt19937 rng(1);
+  const OccupancyGrid h(40, 70, 0.1, {-2.0, 3.0});
+  for (int i = 0; i < 1000; ++i) {
+    const Cell c{static_cast<int>(rng() % 40), static_cast<int>(rng() % 70)};
+    EXPECT_EQ(h.world_to_cell(h.cell_center(c)), c);
+  }
+  EXPECT_FALSE(h.in_bounds(h.world_to_cell({-2.01, 3.5})));
+}
+
+TEST(Grid, OutOfBoundsCellIsNamed) {
+  OccupancyGrid g(10, 10);
+  try {
+    g.set_blocked({12, 40});
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "cell (12, 40) is outside the 10x10 grid");
+  }
+  EXPECT_THROW(OccupancyGrid(0, 3), InvalidArgument);
+  EXPECT_THROW(OccupancyGrid(3, 3, std::vector<std::uint8_t>(8, 0)), InvalidArgument);
+  try {
+    OccupancyGrid(3, 3, -0.1);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(), "resolution must be positive, got -0.1");
+  }
+}
+
+TEST(Grid, InflationKernelsByHand) {
+  auto inflate_single = [](double radius) {
+    OccupancyGrid g(11, 11);
+    g.set_blocked({5, 5});
+    return g.inflated(radius);
+  };
+  EXPECT_EQ(inflate_single(0.0).blocked_count(), 1u);
+  EXPECT_EQ(inflate_single(0.4).blocked_count(), 1u);   // neighbours' centres are 0.5 away
+  EXPECT_EQ(inflate_single(0.5).blocked_count(), 5u);   // the 4 edge neighbours
+  EXPECT_EQ(inflate_single(1.0).blocked_count(), 9u);   // diagonals at 0.707
+  EXPECT_EQ(inflate_single(1.6).blocked_count(), 21u);  // 5x5 without corners (2.12)
+  const OccupancyGrid big = inflate_single(1.6);
+  EXPECT_TRUE(big.is_blocked({5, 7}));
+  EXPECT_TRUE(big.is_blocked({6, 7}));
+  EXPECT_FALSE(big.is_blocked({7, 7}));
+}
+
+TEST(Grid, InflationOfAWallMatchesBruteForce) {
+  std::mt19937 rng(4);
+  for (int trial = 0; trial < 20; ++trial) {
+    OccupancyGrid g(25, 30, 0.2);
+    for (int k = 0; k < 40; ++k) g.set_blocked({static_cast<int>(rng() % 25), static_cast<int>(rng() % 30)});
+    const double radius = 0.1 * (rng() % 8);
+    const OccupancyGrid fast = g.inflated(radius);
+    for (int r = 0; r < 25; ++r) {
+      for (int c = 0; c < 30; ++c) {
+        bool expect = false;
+        for (int br = 0; br < 25 && !expect; ++br) {
+          for (int bc = 0; bc < 30 && !expect; ++bc) {
+            if (!g.blocked_unchecked(br, bc)) continue;
+            const double dx = std::max(0.0, std::abs(c - bc) - 0.5) * 0.2;
+            const double dy = std::max(0.0, std::abs(r - br) - 0.5) * 0.2;
+            expect = dx * dx + dy * dy <= radius * radius * (1 + 1e-12);
+          }
+        }
+        EXPECT_EQ(fast.blocked_unchecked(r, c), expect) << r << "," << c << " radius " << radius;
+      }
+    }
+  }
+}
+
+TEST(Grid, RasterisesObstaclesByOverlap) {
+  World w;
+  w.add_box({0.0, 0.0}, {1.0, 1.0});                      // exactly cell (8, 8)
+  w.add_circle({-5.0, 5.0}, 0.6);                         // centre cell + 4 neighbours
+  w.add_box({5.0, -5.0}, {1.0, 1.0}, 0.0, /*known=*/false);
+  const Aabb2 bounds{{-8.5, -8.5}, {8.5, 8.5}};
+  const OccupancyGrid g = OccupancyGrid::from_world(w, bounds, 1.0, true);
+  EXPECT_EQ(g.rows(), 17);
+  EXPECT_EQ(g.cols(), 17);
+  EXPECT_TRUE(g.is_blocked({8, 8}));
+  EXPECT_FALSE(g.is_blocked({8, 9}));  // touching an edge is not overlap
+  EXPECT_FALSE(g.is_blocked({9, 9}));
+  const Cell cc = g.world_to_cell({-5.0, 5.0});
+  EXPECT_TRUE(g.is_blocked(cc));
+  EXPECT_TRUE(g.is_blocked({cc.row + 1, cc.col}));
+  EXPECT_TRUE(g.is_blocked({cc.row, cc.col - 1}));
+  EXPECT_FALSE(g.is_blocked({cc.row + 1, cc.col + 1}));  // corner at 0.707 > 0.6
+  EXPECT_EQ(g.blocked_count(), 6u);
+  const OccupancyGrid all = OccupancyGrid::from_world(w, bounds, 1.0, false);
+  EXPECT_EQ(all.blocked_count(), 7u);
+  EXPECT_TRUE(all.is_blocked(all.world_to_cell({5.0, -5.0})));
+}
+
+TEST(Grid, RasterisesRotatedBoxAgainstPointSampling) {
+  World w;
+  w.add_box({0.3, -0.2}, {2.5, 0.6}, 0.7);
+  const OccupancyGrid g = OccupancyGrid::from_world(w, {{-3, -3}, {3, 3}}, 0.25, true);
+  const Obstacle& o = w.obstacle(0);
+  for (int r = 0; r < g.rows(); ++r) {
+    for (int c = 0; c < g.cols(); ++c) {
+      // Dense sampling of the cell's interior: any sample inside means overlap.
+      bool any = false;
+      const Vec2 lo = g.cell_center({r, c}) - Vec2(0.125, 0.125);
+      for (int i = 1; i < 20 && !any; ++i) {
+        for (int j = 1; j < 20 && !any; ++j) any = o.contains(lo + Vec2(0.25 * i / 20, 0.25 * j / 20));
+      }
+      if (any) {
+        EXPECT_TRUE(g.blocked_unchecked(r, c)) << r << "," << c;
+      }
+    }
+  }
+  // No cell is blocked that lies wholly outside the box's bounding circle.
+  for (int r = 0; r < g.rows(); ++r) {
+    for (int c = 0; c < g.cols(); ++c) {
+      if ((g.cell_center({r, c}) - o.center).norm() > 0.5 * std::hypot(2.5, 0.6) + 0.2) {
+        EXPECT_FALSE(g.blocked_unchecked(r, c));
+      }
+    }
+  }
+}

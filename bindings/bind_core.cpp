@@ -105,9 +105,13 @@ Vec2 vec2_from(const py::handle& obj, const char* what) {
 Aabb2 bounds_from(const py::handle& obj) {
   if (py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj) && py::len(obj) == 2) {
     auto seq = py::reinterpret_borrow<py::sequence>(obj);
-    const Vec2 xs = vec2_from(seq[0], "bounds x range");
-    const Vec2 ys = vec2_from(seq[1], "bounds y range");
-    return {{xs.x(), ys.x()}, {xs.y(), ys.y()}};
+    try {
+      const Vec2 xs = vec2_from(seq[0], "bounds x range");
+      const Vec2 ys = vec2_from(seq[1], "bounds y range");
+      return {{xs.x(), ys.x()}, {xs.y(), ys.y()}};
+    } catch (const InvalidArgument&) {
+      // Fall through to the message that shows the expected shape.
+    }
   }
   throw InvalidArgument("bounds must be ((xmin, xmax), (ymin, ymax)), got " +
                         py::repr(obj).cast<std::string>());

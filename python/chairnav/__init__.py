@@ -10,5 +10,13 @@ from __future__ import annotations
 from . import _core
 from ._core import *  # noqa: F401,F403  (the C++ core is the package's API)
 from ._core import __version__
+from .scenario import Scenario, ScenarioError, list_scenarios, load_scenario, scenario_path
 
-__all__ = [name for name in dir(_core) if not name.startswith("_")] + ["__version__"]
+__all__ = [name for name in dir(_core) if not name.startswith("_")] + [
+    "__version__",
+    "Scenario",
+    "ScenarioError",
+    "list_scenarios",
+    "load_scenario",
+    "scenario_path",
+]

@@ -1,0 +1,112 @@
+"""Scenario files: the shipped ones load, broken ones fail with the file, the key and the problem."""
+
+import math
+import textwrap
+
+import pytest
+
+import chairnav as cn
+
+MINIMAL = """
+world: {bounds: [[0, 10], [0, 8]], resolution: 0.5}
+obstacles:
+  - {type: box, center: [5, 4], size: [1, 2]}
+start: {x: 1, y: 1, theta: 0}
+goal: [9, 7]
+"""
+
+
+def write(tmp_path, text, name="s.yaml"):
+    p = tmp_path / name
+    p.write_text(textwrap.dedent(text))
+    return p
+
+
+def test_shipped_scenarios_load():
+    names = cn.list_scenarios()
+    assert {"paper-fig1", "paper-case1", "paper-case2", "apartment"} <= set(names)
+    fig1 = cn.load_scenario("paper-fig1")
+    assert (fig1.start.x, fig1.start.y) == (0.0, -6.0) and fig1.goal == (0.0, 7.0)
+    assert fig1.bounds == ((-8.5, 8.5), (-8.5, 8.5)) and fig1.resolution == 1.0
+    known = [o.known for o in fig1.world.obstacles]
+    assert known.count(False) == 2  # the paper's two unknown obstacles
+    case1 = cn.load_scenario("paper-case1")
+    assert (case1.start.x, case1.start.y, case1.goal) == (-7.0, -6.0, (5.0, 7.0))
+    case2 = cn.load_scenario("paper-case2")
+    assert (case2.start.x, case2.start.y, case2.goal) == (-6.0, 0.0, (0.0, 7.0))
+    apt = cn.load_scenario("apartment")
+    assert apt.resolution == 0.1 and apt.goal_name == "kitchen"
+    assert {"kitchen", "sink", "dinner table", "bed"} <= set(apt.places)
+
+
+def test_paper_grid_is_17_by_17_with_integer_cell_centres():
+    scn = cn.load_scenario("paper-fig1")
+    grid = cn.OccupancyGrid.from_world(scn.world, bounds=scn.bounds, resolution=scn.resolution)
+    assert grid.shape == (17, 17) and grid.rows * grid.cols == 289
+    x, y = grid.cell_center((0, 0))
+    assert (x, y) == (-8.0, -8.0)
+
+
+def test_goal_by_place_name_and_override(tmp_path):
+    scn = cn.load_scenario("apartment", goal="bed")
+    assert scn.goal == scn.places["bed"] and scn.goal_name == "bed"
+    assert cn.load_scenario("apartment", goal=(2.0, 2.0)).goal == (2.0, 2.0)
+    with pytest.raises(cn.ScenarioError, match=r"goal: unknown place 'garage' \(places: bed, "):
+        cn.load_scenario("apartment", goal="garage")
+
+
+def test_load_by_path(tmp_path):
+    scn = cn.load_scenario(write(tmp_path, MINIMAL))
+    assert scn.name == "s" and len(scn.world) == 1 and scn.goal == (9.0, 7.0)
+    assert scn.footprint.length == pytest.approx(1.1) and scn.use_global_planner
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (("obstacles:", "obstacles:\n  - {type: hexagon, center: [1, 1]}"), r"obstacles\[0\]\.type: expected box, circle or polygon, got 'hexagon'"),
+        (("start: {x: 1, y: 1, theta: 0}", "start: {x: 1, y: 1, heading: 0}"), r"start: unknown key 'heading'"),
+        (("goal: [9, 7]", "goal: [9, seven]"), r"goal\[1\]: expected a number, got 'seven'"),
+        (("goal: [9, 7]", "goal: kitchen"), r"goal: unknown place 'kitchen' \(places: none defined\)"),
+        (("goal: [9, 7]", "goal: [5, 4]"), r"goal: \(5, 4\) is inside an obstacle"),
+        (("goal: [9, 7]", "goal: [19, 7]"), r"goal: \(19, 7\) is outside the world bounds"),
+        (("start: {x: 1, y: 1, theta: 0}", "start: {x: 5, y: 3.2, theta: 0}"), r"start: \(5, 3.2\) is inside an obstacle"),
+        (("size: [1, 2]", "size: [1, 2]}\n  - {type: circle, center: [9.8, 4], radius: 0.5"), r"obstacles\[1\]: lies outside the world bounds"),
+        (("size: [1, 2]", "size: [1, -2]"), r"obstacles\[0\]\.size: expected positive side lengths"),
+        (("resolution: 0.5", "resolution: 0"), r"world\.resolution: expected a positive number, got 0"),
+        (("goal: [9, 7]", "goal: [9, 7]\ncolour: red"), r"top level: unknown key 'colour'"),
+        (("goal: [9, 7]", "goal: [9, 7]\nplanners: {rrt: {}}"), r"planners: unknown key 'rrt'"),
+        (("goal: [9, 7]", "goal: [9, 7]\nchair: {limits: {max_linear_velocity: -1}}"), r"chair\.limits: max_linear_velocity must be positive, got -1"),
+        (("goal: [9, 7]", "goal: [9, 7]\nchair: {footprint: {type: circle}}"), r"chair\.footprint: missing key 'radius'"),
+        (("{type: box, center: [5, 4], size: [1, 2]}", "{type: polygon, vertices: [[0, 0], [1, 0]]}"), r"obstacles\[0\]: polygon needs at least 3 vertices, got 2"),
+        (("goal: [9, 7]", "goal: [9, 7]\nuse_global_planner: maybe"), r"use_global_planner: expected true or false, got 'maybe'"),
+        (("goal: [9, 7]", "goal: [9, 7]\ndt: .nan"), r"dt: expected a finite number"),
+    ],
+)
+def test_broken_files_name_file_key_and_problem(tmp_path, change, message):
+    old, new = change
+    assert old in MINIMAL
+    p = write(tmp_path, MINIMAL.replace(old, new, 1))
+    with pytest.raises(cn.ScenarioError, match=message) as err:
+        cn.load_scenario(p)
+    assert str(err.value).startswith(str(p))
+    assert isinstance(err.value, ValueError)
+
+
+def test_not_yaml_and_missing(tmp_path):
+    p = write(tmp_path, "world: [unclosed\n")
+    with pytest.raises(cn.ScenarioError, match="not valid YAML"):
+        cn.load_scenario(p)
+    with pytest.raises(cn.ScenarioError, match="no scenario 'nowhere'"):
+        cn.load_scenario("nowhere")
+    p = write(tmp_path, MINIMAL.replace("goal: [9, 7]\n", ""), "nogoal.yaml")
+    with pytest.raises(cn.ScenarioError, match="goal: missing"):
+        cn.load_scenario(p)
+
+
+def test_start_heading_defaults_and_list_form(tmp_path):
+    p = write(tmp_path, MINIMAL.replace("start: {x: 1, y: 1, theta: 0}", "start: [1, 1, 0.5]"))
+    assert cn.load_scenario(p).start.theta == pytest.approx(0.5)
+    p = write(tmp_path, MINIMAL.replace("start: {x: 1, y: 1, theta: 0}", "start: {x: 1, y: 1}"), "b.yaml")
+    assert cn.load_scenario(p).start.theta == 0.0
+    assert math.isfinite(cn.load_scenario(p).dt)

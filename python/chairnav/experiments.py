@@ -1,0 +1,367 @@
+"""The paper's experiments and the CLI's work: single runs, comparisons, the demo report.
+
+Everything here is plain Python over :func:`chairnav.simulate`; the numbers in the report are the
+runs' own metrics, and each claim of the paper is checked against them, holding or not.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+import math
+import sys
+import time
+from pathlib import Path
+from typing import Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import plot
+from .scenario import Scenario, load_scenario
+
+__all__ = ["Variant", "run_one", "compare", "demo", "metrics_table", "write_trajectory_csv"]
+
+PLANNERS = ("pso", "potential-field", "dwa")
+
+#: Metric columns of the tables: (key in run.metrics, header, format).
+COLUMNS = [
+    ("path_length", "path [m]", "{:.2f}"),
+    ("duration", "time [s]", "{:.1f}"),
+    ("w_min", "w min", "{:+.2f}"),
+    ("w_max", "w max", "{:+.2f}"),
+    ("w_std", "w std", "{:.3f}"),
+    ("sum_abs_dw", "Σ|Δw| [rad/s]", "{:.2f}"),
+    ("angular_jerk_rms", "ang. jerk RMS", "{:.1f}"),
+    ("min_clearance", "min clear. [m]", "{:.2f}"),
+    ("replans", "re-plans", "{:d}"),
+    ("compute_time_mean", "step [ms]", "{:.2f}"),
+]
+
+
+@dataclasses.dataclass
+class Variant:
+    """One planner configuration in an experiment."""
+
+    label: str
+    planner: str
+    use_global_planner: bool = True
+    params: Optional[Dict] = None  #: replaces the scenario's params for this planner
+
+
+def _log(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+def _simulate(scn: Scenario, v: Variant, seed: int):
+    from .simulate import simulate
+
+    if v.params is not None:
+        scn = dataclasses.replace(scn, planners={**scn.planners, v.planner: dict(v.params)})
+    return simulate(scn, planner=v.planner, seed=seed, use_global_planner=v.use_global_planner)
+
+
+def params_dict(obj) -> Dict:
+    """Public data fields of a bound params object (e.g. ``cn.PsoParams.paper()``) as a dict."""
+    out = {}
+    for name in dir(obj):
+        if name.startswith("_"):
+            continue
+        value = getattr(obj, name)
+        if isinstance(value, (bool, int, float, str)):
+            out[name] = value
+    return out
+
+
+def _fmt(metrics: Dict, key: str, fmt: str) -> str:
+    value = metrics.get(key)
+    if value is None:
+        return "–"
+    if fmt.endswith("d}"):
+        return fmt.format(int(value))
+    if isinstance(value, float) and not math.isfinite(value):
+        return "–"
+    return fmt.format(float(value))
+
+
+def metrics_table(rows: Sequence[Tuple[str, object]], markdown: bool = True) -> str:
+    """A table of (label, run) rows: status and the metric columns."""
+    headers = ["planner", "status"] + [h for _, h, _ in COLUMNS]
+    body = [
+        [label, run.status] + [_fmt(run.metrics, k, f) for k, _, f in COLUMNS] for label, run in rows
+    ]
+    if markdown:
+        lines = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
+        lines += ["| " + " | ".join(r) + " |" for r in body]
+        return "\n".join(lines)
+    widths = [max(len(str(x)) for x in col) for col in zip(headers, *body)]
+    fmt_row = lambda r: "  ".join(str(x).ljust(w) for x, w in zip(r, widths))  # noqa: E731
+    return "\n".join([fmt_row(headers), fmt_row(["-" * w for w in widths])] + [fmt_row(r) for r in body])
+
+
+def write_trajectory_csv(run, path: Path) -> None:
+    """One row per control step: t, x, y, theta, v, w, clearance, way-point."""
+    cols = ["t", "x", "y", "theta", "v", "w", "clearance", "waypoint_x", "waypoint_y", "compute_time"]
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(cols)
+        arrays = [np.asarray(getattr(run, c)) for c in cols]
+        for row in zip(*arrays):
+            w.writerow([f"{x:.6g}" for x in row])
+
+
+def _scenario(scenario: Union[str, Path, Scenario], goal=None) -> Scenario:
+    if isinstance(scenario, Scenario):
+        return scenario.with_goal(goal) if goal is not None else scenario
+    return load_scenario(scenario, goal=goal)
+
+
+def _timed(scn: Scenario, v: Variant, seed: int, tag: str):
+    _log(f"{tag} {scn.name} / {v.label} ...")
+    t0 = time.perf_counter()
+    run = _simulate(scn, v, seed)
+    wall = time.perf_counter() - t0
+    sim = float(run.t[-1]) if len(run.t) else 0.0
+    _log(
+        f"{tag} {scn.name} / {v.label}: {run.status} after {sim:.1f} s simulated "
+        f"({wall:.2f} s wall, {sim / max(wall, 1e-9):.0f}x real time)"
+    )
+    return run
+
+
+def run_one(
+    scenario,
+    planner: str = "pso",
+    goal=None,
+    seed: int = 0,
+    use_global_planner: bool = True,
+    out: Optional[Path] = None,
+):
+    """One navigation: prints the metrics, writes trajectory.csv, path.png and omega.png."""
+    scn = _scenario(scenario, goal)
+    label = planner if use_global_planner else f"{planner} (no D*)"
+    run = _timed(scn, Variant(label, planner, use_global_planner), seed, "[1/1]")
+    out = Path(out) if out is not None else Path("out") / f"{scn.name}-{planner}"
+    out.mkdir(parents=True, exist_ok=True)
+    write_trajectory_csv(run, out / "trajectory.csv")
+    plot.save(plot.figure_paths(scn, [run], [label]), out / "path.png")
+    plot.save(plot.figure_omega([run], [label]), out / "omega.png")
+    print(metrics_table([(label, run)], markdown=False))
+    print(f"wrote {out / 'trajectory.csv'}, {out / 'path.png'}, {out / 'omega.png'}")
+    return run
+
+
+def compare(scenario, goal=None, seed: int = 0, out: Optional[Path] = None, variants=None):
+    """Every planner on the same scenario: prints a table, writes paths.png and omega.png."""
+    scn = _scenario(scenario, goal)
+    variants = list(variants) if variants is not None else [Variant(p, p) for p in PLANNERS]
+    runs = [_timed(scn, v, seed, f"[{i + 1}/{len(variants)}]") for i, v in enumerate(variants)]
+    labels = [v.label for v in variants]
+    out = Path(out) if out is not None else Path("out") / f"{scn.name}-compare"
+    out.mkdir(parents=True, exist_ok=True)
+    plot.save(plot.figure_paths(scn, runs, labels), out / "paths.png")
+    plot.save(plot.figure_omega(runs, labels), out / "omega.png")
+    for v, run in zip(variants, runs):
+        write_trajectory_csv(run, out / f"trajectory-{v.label.replace(' ', '_').replace('*', '')}.csv")
+    print(metrics_table(list(zip(labels, runs)), markdown=False))
+    print(f"wrote {out / 'paths.png'}, {out / 'omega.png'}")
+    return dict(zip(labels, runs))
+
+
+# ----------------------------------------------------------------------------------------------
+# The demo: the paper's experiments, and a report that sets our numbers beside the paper's.
+
+
+def _paper_pso_variant() -> Optional[Variant]:
+    import chairnav as cn
+
+    preset = getattr(getattr(cn, "PsoParams", None), "paper", None)
+    if preset is None:
+        return None
+    return Variant("pso (paper preset)", "pso", params=params_dict(preset()))
+
+
+def demo_plan(quick: bool = False) -> List[Tuple[str, List[Variant]]]:
+    """Which scenario runs which planner variants in the demo."""
+    base = [Variant(p, p) for p in PLANNERS]
+    paper = _paper_pso_variant()
+    with_paper = base + ([paper] if paper else [])
+    plan = [
+        ("paper-fig1", with_paper),
+        ("paper-case1", with_paper),
+        ("paper-case2", with_paper + [Variant("potential-field (no D*)", "potential-field", False)]),
+    ]
+    if not quick:
+        plan.append(("apartment", base))
+    return plan
+
+
+def _claims(results: Dict[str, Dict[str, object]]) -> List[Tuple[str, str, str, bool]]:
+    """(claim, paper's figure, ours, holds) for each checkable claim of the paper."""
+    out = []
+
+    def m(scn, label, key):
+        run = results.get(scn, {}).get(label)
+        return None if run is None else run.metrics.get(key)
+
+    c1 = results.get("paper-case1", {})
+    if "pso" in c1 and "potential-field" in c1:
+        pf, ps = c1["potential-field"], c1["pso"]
+        ours = (
+            f"potential field ({m('paper-case1', 'potential-field', 'w_min'):+.2f}, "
+            f"{m('paper-case1', 'potential-field', 'w_max'):+.2f}) rad/s, PSO "
+            f"({m('paper-case1', 'pso', 'w_min'):+.2f}, {m('paper-case1', 'pso', 'w_max'):+.2f}) rad/s"
+        )
+        span = lambda run: run.metrics["w_max"] - run.metrics["w_min"]  # noqa: E731
+        out.append(
+            (
+                "Case 1: w fluctuates much less with PSO than with the potential field",
+                "potential field (-1.4, 1.3) rad/s, PSO (-0.2, 0.4) rad/s",
+                ours,
+                span(ps) < span(pf),
+            )
+        )
+        out.append(
+            (
+                "Case 1: PSO's path is shorter than the potential field's",
+                "shorter (figures only)",
+                f"PSO {ps.metrics['path_length']:.2f} m vs potential field {pf.metrics['path_length']:.2f} m",
+                ps.metrics["path_length"] < pf.metrics["path_length"],
+            )
+        )
+    for scn in ("paper-case1", "paper-case2"):
+        r = results.get(scn, {})
+        if "pso" in r and "potential-field" in r:
+            ps, pf = r["pso"].metrics, r["potential-field"].metrics
+            out.append(
+                (
+                    f"{scn}: PSO is smoother than the potential field (w std and Σ|Δw|)",
+                    "smoother (Figs. 5, 6, 9)",
+                    f"w std {ps['w_std']:.3f} vs {pf['w_std']:.3f}; Σ|Δw| {ps['sum_abs_dw']:.2f} vs {pf['sum_abs_dw']:.2f} rad/s",
+                    ps["w_std"] < pf["w_std"] and ps["sum_abs_dw"] < pf["sum_abs_dw"],
+                )
+            )
+    c2 = results.get("paper-case2", {})
+    if "potential-field (no D*)" in c2:
+        st = c2["potential-field (no D*)"].status
+        out.append(
+            (
+                "Case 2: a pure potential field cannot reach the goal past the U-shape",
+                "cannot (citing [13])",
+                f"status {st}",
+                st != "reached",
+            )
+        )
+    if "potential-field" in c2:
+        st = c2["potential-field"].status
+        out.append(
+            (
+                "Case 2: the potential field reaches the goal when it follows D* way-points",
+                "reaches (Fig. 7)",
+                f"status {st}",
+                st == "reached",
+            )
+        )
+    f1 = results.get("paper-fig1", {})
+    if "pso" in f1:
+        run = f1["pso"]
+        out.append(
+            (
+                "Fig. 1: D* finds a path and re-plans around the unknown obstacles; the chair arrives",
+                "path shown",
+                f"status {run.status}, {run.metrics.get('replans', 0)} re-plans",
+                run.status == "reached" and run.metrics.get("replans", 0) >= 1,
+            )
+        )
+    return out
+
+
+def demo(out: Path = Path("out/demo"), seed: int = 0, quick: bool = False) -> Path:
+    """Run the paper's experiments on the shipped scenarios and write ``out/report.md``."""
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    plan = demo_plan(quick)
+    total = sum(len(v) for _, v in plan)
+    results: Dict[str, Dict[str, object]] = {}
+    scenarios: Dict[str, Scenario] = {}
+    k = 0
+    t_start = time.perf_counter()
+    for name, variants in plan:
+        scn = load_scenario(name)
+        scenarios[name] = scn
+        results[name] = {}
+        for v in variants:
+            k += 1
+            results[name][v.label] = _timed(scn, v, seed, f"[{k}/{total}]")
+        runs = list(results[name].values())
+        labels = list(results[name].keys())
+        plot.save(plot.figure_paths(scn, runs, labels), out / f"{name}-paths.png")
+        plot.save(plot.figure_omega(runs, labels), out / f"{name}-omega.png")
+        plot.save(plot.figure_speeds(runs, labels), out / f"{name}-speed.png")
+    wall = time.perf_counter() - t_start
+    report = _report(results, scenarios, seed, wall)
+    path = out / "report.md"
+    path.write_text(report)
+    print(report)
+    _log(f"wrote {path} and {3 * len(plan)} figures in {out}")
+    return path
+
+
+def _report(results, scenarios, seed: int, wall: float) -> str:
+    import chairnav as cn
+
+    lines = [
+        "# chairnav demo: the paper's experiments",
+        "",
+        f"chairnav {cn.__version__}, seed {seed}, all runs in {wall:.1f} s wall-clock. "
+        "Rerun with `chairnav demo` (or the README's first command).",
+        "",
+        "Obstacle coordinates are ours: the paper gives none (each scenario file says what we chose). "
+        "Planner parameters are the library defaults unless a scenario file sets them; "
+        "`pso (paper preset)` is eq. (10) and eqs. (4)-(7) exactly as written in the paper.",
+        "",
+        "## The paper's claims against our runs",
+        "",
+        "| claim | paper | ours | holds |",
+        "|---|---|---|---|",
+    ]
+    claims = _claims(results)
+    for claim, paper, ours, holds in claims:
+        lines.append(f"| {claim} | {paper} | {ours} | {'yes' if holds else '**no**'} |")
+    failed = [c for c in claims if not c[3]]
+    lines.append("")
+    if failed:
+        lines.append(
+            "Where a claim does not hold, the table says so; we have not tuned the planners toward the "
+            "paper's figures. See the notes under each scenario."
+        )
+    else:
+        lines.append("Every checkable claim holds in our runs.")
+    lines.append("")
+    for name, runs in results.items():
+        scn = scenarios[name]
+        lines += [
+            f"## {name}",
+            "",
+            scn.description or "",
+            "",
+            metrics_table(list(runs.items())),
+            "",
+            f"![paths]({name}-paths.png)",
+            "",
+            f"![w(t)]({name}-omega.png)",
+            "",
+            f"![v(t)]({name}-speed.png)",
+            "",
+        ]
+    lines += [
+        "## Reading the numbers",
+        "",
+        "- *path*: length of the axle centre's trajectory; *w min / w max / w std*: the angular "
+        "velocity's range and spread (the paper's Figs. 5, 6, 9); *Σ|Δw|*: total change of w between "
+        "control steps (lower is smoother); *ang. jerk RMS*: second derivative of w [rad/s³]; "
+        "*min clear.*: smallest distance from the chair's footprint to a true obstacle; "
+        "*step*: mean compute time of one control step (local + global planner).",
+        "- A run ends `reached`, `collision`, `no_path` or `timeout`.",
+        "",
+    ]
+    return "\n".join(lines)

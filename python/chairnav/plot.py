@@ -1,0 +1,180 @@
+"""Matplotlib figures: the map with its obstacles, D* paths and trajectories, and w(t).
+
+The equivalents of the paper's Figs. 1 and 3-9. Every function takes or returns matplotlib objects
+and never shows a window, so it works on a headless machine (Agg backend).
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Sequence
+
+import numpy as np
+
+__all__ = [
+    "PLANNER_COLORS",
+    "cells_to_xy",
+    "draw_map",
+    "draw_run",
+    "figure_paths",
+    "figure_omega",
+    "figure_speeds",
+    "save",
+]
+
+#: One colour per planner, the same in every figure.
+PLANNER_COLORS = {
+    "pso": "tab:blue",
+    "potential-field": "tab:orange",
+    "dwa": "tab:green",
+    "potential-field (no D*)": "tab:red",
+}
+
+
+def _color(label: str, fallback_index: int = 0) -> str:
+    if label in PLANNER_COLORS:
+        return PLANNER_COLORS[label]
+    cycle = ["tab:purple", "tab:brown", "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
+    return cycle[fallback_index % len(cycle)]
+
+
+def cells_to_xy(cells, bounds, resolution) -> np.ndarray:
+    """(K, 2) (row, col) cells -> (K, 2) cell-centre (x, y) [m] for a grid over ``bounds``."""
+    cells = np.asarray(cells, dtype=float).reshape(-1, 2)
+    (xmin, _), (ymin, _) = bounds
+    return np.column_stack(
+        [xmin + (cells[:, 1] + 0.5) * resolution, ymin + (cells[:, 0] + 0.5) * resolution]
+    )
+
+
+def draw_map(ax, scn, show_places: bool = True, show_grid: bool = False):
+    """Obstacles (known: grey, unknown: red hatched), start, goal and places on ``ax``."""
+    from matplotlib.patches import Circle, Polygon
+
+    import chairnav as cn
+
+    if show_grid:
+        grid = cn.OccupancyGrid.from_world(
+            scn.world, bounds=scn.bounds, resolution=scn.resolution, known_only=True
+        )
+        (xmin, xmax), (ymin, ymax) = grid.bounds
+        ax.imshow(
+            grid.blocked,
+            origin="lower",
+            extent=(xmin, xmax, ymin, ymax),
+            cmap="Greys",
+            alpha=0.25,
+            interpolation="nearest",
+        )
+    for o in scn.world.obstacles:
+        style = (
+            dict(facecolor="0.55", edgecolor="0.25")
+            if o.known
+            else dict(facecolor="mistyrose", edgecolor="tab:red", hatch="///")
+        )
+        if o.shape == cn.Obstacle.Shape.CIRCLE:
+            patch = Circle(tuple(o.center), o.radius, **style)
+        else:
+            patch = Polygon(np.asarray(o.vertices), closed=True, **style)
+        ax.add_patch(patch)
+    ax.plot(scn.start.x, scn.start.y, marker="o", color="k", ms=7, zorder=5)
+    ax.annotate("start", (scn.start.x, scn.start.y), textcoords="offset points", xytext=(6, -10))
+    ax.plot(*scn.goal, marker="*", color="gold", mec="k", ms=14, zorder=5)
+    ax.annotate(scn.goal_name or "goal", scn.goal, textcoords="offset points", xytext=(6, 6))
+    if show_places:
+        for name, p in scn.places.items():
+            if name != scn.goal_name:
+                ax.plot(*p, marker="x", color="0.4", ms=5)
+                ax.annotate(name, p, textcoords="offset points", xytext=(4, 4), fontsize=7, color="0.3")
+    (xmin, xmax), (ymin, ymax) = scn.bounds
+    ax.set_xlim(xmin, xmax)
+    ax.set_ylim(ymin, ymax)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    return ax
+
+
+def draw_run(ax, scn, run, label: Optional[str] = None, color: Optional[str] = None, plans: bool = True):
+    """A run's trajectory, and (with ``plans``) its initial D* path, way-points and re-plans."""
+    label = label or run.planner
+    color = color or _color(label)
+    if plans and len(run.initial_path):
+        xy = cells_to_xy(run.initial_path, scn.bounds, scn.resolution)
+        ax.plot(xy[:, 0], xy[:, 1], color="0.35", lw=1, ls=":", label="D* path (initial)")
+        wp = np.asarray(run.initial_waypoints).reshape(-1, 2)
+        ax.plot(wp[:, 0], wp[:, 1], "s", color="0.35", ms=4, mfc="none", label="way-points")
+    if plans:
+        for k, rp in enumerate(run.replans):
+            xy = cells_to_xy(rp["path"], scn.bounds, scn.resolution)
+            if len(xy):
+                ax.plot(
+                    xy[:, 0], xy[:, 1], color="tab:purple", lw=1, ls="--", alpha=0.7,
+                    label="D* re-plan" if k == 0 else None,
+                )
+    ax.plot(run.x, run.y, color=color, lw=2, label=f"{label} ({run.status})")
+    return ax
+
+
+def figure_paths(scn, runs: Sequence, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
+    """Overlay of several runs' paths on the map (the paper's Figs. 3, 4, 7, 8)."""
+    import matplotlib.pyplot as plt
+
+    labels = list(labels) if labels is not None else [r.planner for r in runs]
+    fig, ax = plt.subplots(figsize=(7, 7 * _aspect(scn)))
+    draw_map(ax, scn)
+    for i, (run, label) in enumerate(zip(runs, labels)):
+        draw_run(ax, scn, run, label=label, color=_color(label, i), plans=(i == 0))
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(title or f"{scn.name}: paths")
+    fig.tight_layout()
+    return fig
+
+
+def figure_omega(runs: Sequence, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
+    """Angular velocity w(t) per run (the paper's Figs. 5, 6 and 9)."""
+    import matplotlib.pyplot as plt
+
+    labels = list(labels) if labels is not None else [r.planner for r in runs]
+    fig, axes = plt.subplots(len(runs), 1, figsize=(8, 2.2 * len(runs) + 0.6), sharex=True, squeeze=False)
+    for i, (ax, run, label) in enumerate(zip(axes[:, 0], runs, labels)):
+        ax.plot(run.t, run.w, color=_color(label, i), lw=1.2)
+        ax.axhline(0.0, color="0.7", lw=0.8)
+        ax.set_ylabel("w [rad/s]")
+        if len(run.w):
+            ax.set_title(
+                f"{label}: w in ({np.min(run.w):.2f}, {np.max(run.w):.2f}) rad/s, std {np.std(run.w):.3f}",
+                fontsize=9,
+            )
+    axes[-1, 0].set_xlabel("t [s]")
+    if title:
+        fig.suptitle(title)
+    fig.tight_layout()
+    return fig
+
+
+def figure_speeds(runs: Sequence, labels: Optional[Sequence[str]] = None):
+    """Translational velocity v(t) per run, all on one axis."""
+    import matplotlib.pyplot as plt
+
+    labels = list(labels) if labels is not None else [r.planner for r in runs]
+    fig, ax = plt.subplots(figsize=(8, 3))
+    for i, (run, label) in enumerate(zip(runs, labels)):
+        ax.plot(run.t, run.v, color=_color(label, i), label=label)
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("v [m/s]")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def _aspect(scn) -> float:
+    (xmin, xmax), (ymin, ymax) = scn.bounds
+    return max(0.5, min(1.5, (ymax - ymin) / (xmax - xmin)))
+
+
+def save(fig, path) -> None:
+    """Write ``fig`` to ``path`` (PNG, 120 dpi) and close it."""
+    import matplotlib.pyplot as plt
+
+    fig.savefig(path, dpi=120)
+    plt.close(fig)

@@ -31,7 +31,8 @@ if [ ! -x .venv/bin/python ]; then
   echo "bootstrap: creating .venv"
   "$PY" -m venv .venv
 fi
-REQS="pip>=23 scikit-build-core>=0.10 pybind11>=2.12 cmake>=3.16 ninja numpy>=1.22 pyyaml>=6.0 matplotlib>=3.5 pytest>=7 scipy>=1.9"
+# Pinned where the committed type stubs depend on the exact version (their freshness is a test).
+REQS="pip>=23 scikit-build-core>=0.10 pybind11==3.1.0 pybind11-stubgen==3.0.0 cmake>=3.16 ninja numpy==2.4.6 pyyaml>=6.0 matplotlib>=3.5 pytest>=7 scipy>=1.9"
 stamp=.venv/.chairnav-reqs
 if [ ! -f "$stamp" ] || [ "$(cat "$stamp")" != "$REQS" ]; then
   echo "bootstrap: installing Python tools into .venv"

@@ -365,13 +365,13 @@ void bind_core(py::module_& m) {
       .value("EXACT_ARC", Integration::ExactArc);
 
   py::class_<Unicycle>(m, "Unicycle", "Unicycle kinematics with limits, Eqs. (1)-(3), (6)-(8).")
-      .def(py::init<const UnicycleLimits&>(), py::arg("limits") = UnicycleLimits{})
+      .def(py::init<const UnicycleLimits&>(), py::arg_v("limits", UnicycleLimits{}, "UnicycleLimits()"))
       .def_property_readonly("limits", &Unicycle::limits)
       .def("clamp", &Unicycle::clamp, py::arg("command"), "Clamp into the limits, Eqs. (6)-(7).")
       .def("limit", &Unicycle::limit, py::arg("desired"), py::arg("previous"), py::arg("dt"),
            "Clamp into the velocity limits and the acceleration window around `previous` for dt [s].")
       .def("step", &Unicycle::step, py::arg("pose"), py::arg("command"), py::arg("dt"),
-           py::arg("integration") = Integration::ExactArc,
+           py::arg_v("integration", Integration::ExactArc, "Integration.EXACT_ARC"),
            "Advance `pose` by the clamped command for dt [s].")
       .def_static("step_euler", &Unicycle::step_euler, py::arg("pose"), py::arg("v"), py::arg("w"),
                   py::arg("dt"), "Eq. (8) as written, unclamped.")

@@ -1,2 +1,529 @@
-// Placeholder: filled by its issue.
+// D* Lite against A* (and A* against an independent Dijkstra), hand-made failure modes, and the
+// incremental-work guarantee. CHAIRNAV_DSTAR_CASES sets the number of randomised cases (default
+// 400) so a local run can go much deeper than CI.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "chairnav/dstar_lite.hpp"
+#include "chairnav/errors.hpp"
+#include "chairnav/grid.hpp"
+
+using namespace chairnav;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+const double kSqrt2 = std::sqrt(2.0);
+
+int env_int(const char* name, int fallback) {
+  const char* s = std::getenv(name);
+  return s && *s ? std::atoi(s) : fallback;
+}
+
+std::string thrown_message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InvalidArgument& e) {
+    return e.what();
+  }
+  return "<no InvalidArgument>";
+}
+
+OccupancyGrid random_grid(std::mt19937_64& rng, int rows, int cols, double density) {
+  OccupancyGrid g(rows, cols);
+  std::bernoulli_distribution blocked(density);
+  for (auto& b : g.cells()) b = blocked(rng) ? 1 : 0;
+  return g;
+}
+
+Cell random_cell(std::mt19937_64& rng, const OccupancyGrid& g) {
+  return {static_cast<int>(rng() % g.rows()), static_cast<int>(rng() % g.cols())};
+}
+
+bool free_cell(const OccupancyGrid& g, const Cell& c) { return g.in_bounds(c) && !g.is_blocked(c); }
+
+// The move rules written out independently of the library: 8-neighbour step, both cells free, a
+// diagonal only with both orthogonal cells beside it free. Returns the step's cost, or -1.
+double step_cost(const OccupancyGrid& g, const Cell& a, const Cell& b) {
+  const int dr = b.row - a.row;
+  const int dc = b.col - a.col;
+  if (std::abs(dr) > 1 || std::abs(dc) > 1 || (dr == 0 && dc == 0)) return -1.0;
+  if (!free_cell(g, a) || !free_cell(g, b)) return -1.0;
+  if (dr != 0 && dc != 0) {
+    if (!free_cell(g, {a.row + dr, a.col}) || !free_cell(g, {a.row, a.col + dc})) return -1.0;
+    return kSqrt2;
+  }
+  return 1.0;
+}
+
+// Checks a path is start..goal, every step legal, and `cost` is the sum of its steps.
+void expect_valid_path(const OccupancyGrid& g, const std::vector<Cell>& path, const Cell& start,
+                       const Cell& goal, double cost) {
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.front(), start);
+  EXPECT_EQ(path.back(), goal);
+  double sum = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double c = step_cost(g, path[k - 1], path[k]);
+    ASSERT_GT(c, 0.0) << "illegal step " << to_string(path[k - 1]) << " -> " << to_string(path[k]);
+    sum += c;
+  }
+  if (path.size() == 1) {
+    EXPECT_TRUE(free_cell(g, path[0]));
+  }
+  EXPECT_NEAR(sum, cost, 1e-9);
+}
+
+// Independent reference for A*: textbook Dijkstra in double over step_cost().
+double dijkstra_cost(const OccupancyGrid& g, const Cell& s, const Cell& t) {
+  std::vector<double> dist(g.size(), kInf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[g.index(s)] = 0.0;
+  open.push({0.0, g.index(s)});
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (d > dist[v]) continue;
+    const Cell a = g.cell_of_index(v);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const Cell b{a.row + dr, a.col + dc};
+        const double c = step_cost(g, a, b);
+        if (c > 0.0 && d + c < dist[g.index(b)]) {
+          dist[g.index(b)] = d + c;
+          open.push({d + c, g.index(b)});
+        }
+      }
+    }
+  }
+  return dist[g.index(t)];
+}
+
+// Plans and checks the result against A* from scratch on the planner's current grid.
+void plan_and_check(DStarLite& p) {
+  const std::vector<Cell> path = p.plan();
+  const OccupancyGrid& g = p.grid();
+  if (g.is_blocked(p.start()) || g.is_blocked(p.goal())) {
+    EXPECT_TRUE(path.empty());
+    EXPECT_EQ(p.path_cost(), kInf);
+    return;
+  }
+  const GridPath ref = astar(g, p.start(), p.goal());
+  if (ref.path.empty()) {
+    EXPECT_TRUE(path.empty()) << "D* Lite found a path A* did not";
+    EXPECT_EQ(p.path_cost(), kInf);
+    return;
+  }
+  ASSERT_FALSE(path.empty()) << "D* Lite found no path, A* found cost " << ref.cost;
+  EXPECT_NEAR(p.path_cost(), ref.cost, 1e-9);
+  expect_valid_path(g, path, p.start(), p.goal(), p.path_cost());
+}
+
+OccupancyGrid grid_from(const std::vector<std::string>& rows) {
+  OccupancyGrid g(static_cast<int>(rows.size()), static_cast<int>(rows[0].size()));
+  for (int r = 0; r < g.rows(); ++r) {
+    for (int c = 0; c < g.cols(); ++c) g.set_blocked({r, c}, rows[r][c] == '#');
+  }
+  return g;
+}
+
+}  // namespace
+
+TEST(AStar, MatchesIndependentDijkstraOnRandomGrids) {
+  std::mt19937_64 rng(7);
+  const int cases = std::max(1, env_int("CHAIRNAV_DSTAR_CASES", 400) / 4);
+  int with_path = 0;
+  for (int k = 0; k < cases; ++k) {
+    const int rows = 1 + static_cast<int>(rng() % 30);
+    const int cols = 1 + static_cast<int>(rng() % 30);
+    OccupancyGrid g = random_grid(rng, rows, cols, 0.1 * static_cast<double>(rng() % 5));
+    const Cell s = random_cell(rng, g);
+    const Cell t = random_cell(rng, g);
+    g.set_blocked(s, false);
+    g.set_blocked(t, false);
+    const GridPath a = astar(g, s, t);
+    const double ref = dijkstra_cost(g, s, t);
+    if (std::isinf(ref)) {
+      EXPECT_TRUE(a.path.empty());
+      EXPECT_EQ(a.cost, kInf);
+    } else {
+      ++with_path;
+      EXPECT_NEAR(a.cost, ref, 1e-9);
+      expect_valid_path(g, a.path, s, t, a.cost);
+    }
+  }
+  EXPECT_GT(with_path, cases / 3);
+}
+
+TEST(DStarLite, OpenGridCostIsTheOctileDistance) {
+  const OccupancyGrid g(30, 50);
+  DStarLite p(g, {2, 3}, {20, 45});
+  const auto path = p.plan();
+  const double octile = (42 - 18) + 18 * kSqrt2;
+  EXPECT_NEAR(p.path_cost(), octile, 1e-12);
+  expect_valid_path(g, path, {2, 3}, {20, 45}, p.path_cost());
+  EXPECT_NEAR(astar(g, {2, 3}, {20, 45}).cost, octile, 1e-12);
+}
+
+TEST(DStarLite, StartEqualsGoalIsAOneCellPath) {
+  DStarLite p(OccupancyGrid(5, 5), {2, 2}, {2, 2});
+  EXPECT_EQ(p.plan(), (std::vector<Cell>{{2, 2}}));
+  EXPECT_EQ(p.path_cost(), 0.0);
+  const GridPath a = astar(OccupancyGrid(5, 5), {2, 2}, {2, 2});
+  EXPECT_EQ(a.path, (std::vector<Cell>{{2, 2}}));
+  EXPECT_EQ(a.cost, 0.0);
+  // Leaving and coming back.
+  p.move_start({0, 0});
+  EXPECT_NEAR((p.plan(), p.path_cost()), 2 * kSqrt2, 1e-12);
+  p.move_start({2, 2});
+  EXPECT_EQ(p.plan().size(), 1u);
+  EXPECT_EQ(p.path_cost(), 0.0);
+}
+
+TEST(DStarLite, RejectsBadEndpointsNamingTheCell) {
+  OccupancyGrid g(10, 10);
+  g.set_blocked({3, 4});
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {12, 40}, {0, 0}); }),
+            "start (12, 40) is outside the 10x10 grid");
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}); }), "goal (3, 4) is blocked");
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {3, 4}, {0, 0}); }), "start (3, 4) is blocked");
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {0, -1}); }),
+            "goal (0, -1) is outside the 10x10 grid");
+  EXPECT_EQ(thrown_message([&] { astar(g, {12, 40}, {0, 0}); }),
+            "start (12, 40) is outside the 10x10 grid");
+  EXPECT_EQ(thrown_message([&] { astar(g, {0, 0}, {3, 4}); }), "goal (3, 4) is blocked");
+
+  DStarLite p(g, {0, 0}, {9, 9});
+  // A bad cell anywhere in the batch rejects the whole batch, before anything changes.
+  EXPECT_EQ(thrown_message([&] { p.update_cells({{1, 1}, {10, 0}}); }),
+            "cell (10, 0) is outside the 10x10 grid");
+  EXPECT_FALSE(p.grid().is_blocked({1, 1}));
+  EXPECT_EQ(thrown_message([&] { p.update_cells({{1, 1}, {2, 2}}, std::vector<bool>{true}); }),
+            "blocked has 1 flags for 2 cells");
+  EXPECT_EQ(thrown_message([&] { p.move_start({-1, 2}); }),
+            "start (-1, 2) is outside the 10x10 grid");
+  EXPECT_EQ(p.start(), (Cell{0, 0}));
+  plan_and_check(p);
+}
+
+TEST(DStarLite, DiagonalNeedsBothSideCellsFree) {
+  // 2x2 grid, (0,0) -> (1,1): sqrt(2); each side cell blocked forces the way round the other.
+  DStarLite p(OccupancyGrid(2, 2), {0, 0}, {1, 1});
+  EXPECT_EQ(p.plan().size(), 2u);
+  EXPECT_NEAR(p.path_cost(), kSqrt2, 1e-12);
+  p.update_cells({{0, 1}});
+  EXPECT_EQ(p.plan(), (std::vector<Cell>{{0, 0}, {1, 0}, {1, 1}}));
+  EXPECT_NEAR(p.path_cost(), 2.0, 1e-12);
+  p.update_cells({{1, 0}});
+  EXPECT_TRUE(p.plan().empty());
+  EXPECT_EQ(p.path_cost(), kInf);
+  p.update_cells({{0, 1}}, false);
+  EXPECT_EQ(p.plan(), (std::vector<Cell>{{0, 0}, {0, 1}, {1, 1}}));
+  p.update_cells({{1, 0}}, false);
+  EXPECT_EQ(p.plan().size(), 2u);
+  EXPECT_NEAR(p.path_cost(), kSqrt2, 1e-12);
+}
+
+TEST(DStarLite, DiagonalChainOfCellsIsAWall) {
+  // Cells touching only at corners form a wall once corner cutting is forbidden.
+  OccupancyGrid g(10, 10);
+  for (int r = 0; r < 10; ++r) g.set_blocked({r, 9 - r});
+  DStarLite p(g, {0, 0}, {9, 9});
+  EXPECT_TRUE(p.plan().empty());
+  EXPECT_TRUE(astar(g, {0, 0}, {9, 9}).path.empty());
+  p.update_cells({{4, 5}}, false);
+  const auto path = p.plan();
+  plan_and_check(p);
+  EXPECT_NE(std::find(path.begin(), path.end(), Cell{4, 5}), path.end());
+}
+
+TEST(DStarLite, OneCellWallGapClosesAndReopens) {
+  const OccupancyGrid g = grid_from({
+      "..........",
+      ".....#....",
+      ".....#....",
+      ".....#....",
+      ".....#....",
+      ".....#....",
+      ".....#....",
+      "..........",
+  });
+  DStarLite p(g, {3, 1}, {3, 8});
+  plan_and_check(p);
+  // Over the top: (3,1) -> (0,4) diagonally, along row 0 through the gap to (0,6) (no cutting the
+  // wall's corner), then 1 + 2 sqrt(2) down to (3,8).
+  const double top = 3 + 5 * kSqrt2;
+  EXPECT_NEAR(p.path_cost(), top, 1e-12);
+  // Close the top gap: round the bottom, (3,1) -> (7,4) -> (7,6) -> (3,8).
+  p.update_cells({{0, 5}});
+  plan_and_check(p);
+  EXPECT_NEAR(p.path_cost(), 5 + 5 * kSqrt2, 1e-12);
+  // Close the bottom too: the goal is unreachable.
+  p.update_cells({{7, 5}});
+  EXPECT_TRUE(p.plan().empty());
+  EXPECT_EQ(p.path_cost(), kInf);
+  // Reopen a hole in the middle of the wall: a straight corridor, the best path of all.
+  p.update_cells({{3, 5}}, false);
+  plan_and_check(p);
+  EXPECT_NEAR(p.path_cost(), 7.0, 1e-12);
+  // Close it again (unreachable again), then reopen the original top gap.
+  p.update_cells({{3, 5}});
+  EXPECT_TRUE(p.plan().empty());
+  p.update_cells({{0, 5}}, false);
+  plan_and_check(p);
+  EXPECT_NEAR(p.path_cost(), top, 1e-12);
+}
+
+TEST(DStarLite, EnclosedStartAndGoalReportNoPathUntilOpened) {
+  OccupancyGrid g(12, 12);
+  // A ring around the start (3, 3) and one around the goal (8, 8).
+  for (int d = -1; d <= 1; ++d) {
+    for (const Cell& c : {Cell{2, 3 + d}, Cell{4, 3 + d}, Cell{3 + d, 2}, Cell{3 + d, 4}}) {
+      g.set_blocked(c);
+    }
+    for (const Cell& c : {Cell{7, 8 + d}, Cell{9, 8 + d}, Cell{8 + d, 7}, Cell{8 + d, 9}}) {
+      g.set_blocked(c);
+    }
+  }
+  DStarLite p(g, {3, 3}, {8, 8});
+  EXPECT_TRUE(p.plan().empty());
+  EXPECT_GT(p.expanded(), 0u);
+  // The exhaustive search emptied the queue; planning again must cope with an empty queue.
+  EXPECT_EQ(p.queue_size(), 0u);
+  EXPECT_TRUE(p.plan().empty());
+  EXPECT_EQ(p.expanded(), 0u);
+  p.update_cells({{4, 3}}, false);  // open the start's ring
+  EXPECT_TRUE(p.plan().empty());
+  p.update_cells({{7, 8}}, false);  // and the goal's
+  plan_and_check(p);
+  EXPECT_FALSE(p.plan().empty());
+  // Closing the start's ring again while a path exists.
+  p.update_cells({{4, 3}});
+  EXPECT_TRUE(p.plan().empty());
+  p.update_cells({{3, 4}}, false);
+  plan_and_check(p);
+}
+
+TEST(DStarLite, ManyAlternatingChangesStayOptimal) {
+  std::mt19937_64 rng(11);
+  OccupancyGrid g = random_grid(rng, 40, 40, 0.2);
+  g.set_blocked({0, 0}, false);
+  g.set_blocked({39, 39}, false);
+  DStarLite p(g, {0, 0}, {39, 39});
+  plan_and_check(p);
+  // Toggle cells on the current path, and one fixed cell, many times, moving the chair now and
+  // then: every answer must equal A*'s.
+  const Cell fixed{20, 20};
+  for (int k = 0; k < 200; ++k) {
+    const std::vector<Cell> path = p.plan();
+    if (path.size() > 4 && k % 2 == 0) {
+      const Cell c = path[2 + rng() % (path.size() - 3)];
+      if (c != p.goal()) p.update_cells({c}, true);
+    }
+    p.update_cells({fixed}, k % 2 == 0);
+    if (k % 7 == 0 && path.size() > 2) p.move_start(path[1]);
+    if (k % 13 == 0) {
+      // Free a random batch so the grid does not fill up.
+      std::vector<Cell> batch;
+      for (int i = 0; i < 10; ++i) batch.push_back(random_cell(rng, g));
+      p.update_cells(batch, false);
+    }
+    plan_and_check(p);
+    if (HasFatalFailure() || HasNonfatalFailure()) break;
+  }
+}
+
+TEST(DStarLite, BlockingStartOrGoalGivesNoPathAndRecovers) {
+  const OccupancyGrid g(15, 15);
+  DStarLite p(g, {1, 1}, {13, 12});
+  plan_and_check(p);
+  p.update_cells({{1, 1}});
+  EXPECT_TRUE(p.plan().empty());
+  EXPECT_EQ(p.path_cost(), kInf);
+  p.update_cells({{1, 1}}, false);
+  plan_and_check(p);
+  p.update_cells({{13, 12}});
+  EXPECT_TRUE(p.plan().empty());
+  p.update_cells({{5, 5}, {5, 6}, {6, 5}});  // more changes while the goal is blocked
+  EXPECT_TRUE(p.plan().empty());
+  p.update_cells({{13, 12}}, false);
+  plan_and_check(p);
+  // Moving onto a blocked cell is accepted too (the c-space can grow under the chair).
+  p.move_start({5, 5});
+  EXPECT_TRUE(p.plan().empty());
+  p.move_start({7, 7});
+  plan_and_check(p);
+}
+
+TEST(DStarLite, PlanningAgainWithoutChangesExpandsNothing) {
+  std::mt19937_64 rng(3);
+  OccupancyGrid g = random_grid(rng, 60, 60, 0.25);
+  g.set_blocked({0, 0}, false);
+  g.set_blocked({59, 59}, false);
+  DStarLite p(g, {0, 0}, {59, 59});
+  const auto first = p.plan();
+  const std::size_t total = p.total_expanded();
+  EXPECT_EQ(total, p.expanded());
+  EXPECT_EQ(p.plan(), first);
+  EXPECT_EQ(p.expanded(), 0u);
+  EXPECT_EQ(p.total_expanded(), total);
+  EXPECT_EQ(p.plans(), 2u);
+  // A change elsewhere that leaves every relevant cost as it was costs almost nothing; moving
+  // along the path reuses the search completely.
+  if (first.size() > 3) {
+    p.move_start(first[2]);
+    const auto rest = p.plan();
+    EXPECT_EQ(rest, std::vector<Cell>(first.begin() + 2, first.end()));
+    EXPECT_LE(p.expanded(), 1u) << "moving along the path re-expanded " << p.expanded();
+  }
+}
+
+TEST(DStarLite, MatchesAStarAfterRandomUpdatesAndMoves) {
+  const int cases = env_int("CHAIRNAV_DSTAR_CASES", 400);
+  const int shapes[][2] = {{8, 8}, {16, 16}, {25, 40}, {40, 25}, {64, 64}, {1, 30}, {30, 2}};
+  const double densities[] = {0.0, 0.1, 0.2, 0.3, 0.4};
+  std::mt19937_64 rng(2024);
+  int plans_with_path = 0;
+  int plans_without = 0;
+  for (int k = 0; k < cases; ++k) {
+    const auto& shape = shapes[k % 7];
+    const double density = densities[(k / 7) % 5];
+    OccupancyGrid g = random_grid(rng, shape[0], shape[1], density);
+    const Cell s = random_cell(rng, g);
+    const Cell t = random_cell(rng, g);
+    g.set_blocked(s, false);
+    g.set_blocked(t, false);
+    DStarLite p(g, s, t);
+    SCOPED_TRACE("case " + std::to_string(k));
+    plan_and_check(p);
+    for (int step = 0; step < 12; ++step) {
+      const std::vector<Cell> path = p.plan();
+      const OccupancyGrid& cur = p.grid();
+      std::vector<Cell> cells;
+      const int n = 1 + static_cast<int>(rng() % 6);
+      switch (rng() % 5) {
+        case 0:  // block cells on the current path (the sensor's typical discovery)
+        case 1:
+          for (int i = 0; i < n && !path.empty(); ++i) cells.push_back(path[rng() % path.size()]);
+          for (int i = 0; i < n; ++i) cells.push_back(random_cell(rng, cur));
+          p.update_cells(cells, true);
+          break;
+        case 2: {  // free and block at once
+          std::vector<bool> flags;
+          for (int i = 0; i < 2 * n; ++i) {
+            cells.push_back(random_cell(rng, cur));
+            flags.push_back(rng() % 2 == 0);
+          }
+          p.update_cells(cells, flags);
+          break;
+        }
+        case 3:  // free cells (an obstacle that went away)
+          for (int i = 0; i < 3 * n; ++i) cells.push_back(random_cell(rng, cur));
+          p.update_cells(cells, false);
+          break;
+        default:  // the chair moves: along the path, or jumps anywhere (even onto a blocked cell)
+          if (!path.empty() && rng() % 3 != 0) {
+            p.move_start(path[std::min<std::size_t>(path.size() - 1, 1 + rng() % 4)]);
+          } else {
+            p.move_start(random_cell(rng, cur));
+          }
+          break;
+      }
+      plan_and_check(p);
+      (p.path_cost() < kInf ? plans_with_path : plans_without) += 1;
+    }
+    if (HasFatalFailure() || HasNonfatalFailure()) break;
+  }
+  // Both outcomes must have been exercised a good deal.
+  EXPECT_GT(plans_with_path, cases * 3);
+  EXPECT_GT(plans_without, cases);
+}
+
+TEST(DStarLite, SmallChangeNearTheStartRepairsFarFewerNodesThanScratch) {
+  std::mt19937_64 rng(5);
+  OccupancyGrid g = random_grid(rng, 400, 400, 0.2);
+  const Cell s{0, 0};
+  const Cell t{399, 399};
+  g.set_blocked(s, false);
+  g.set_blocked(t, false);
+  DStarLite p(g, s, t);
+  const auto path = p.plan();
+  ASSERT_GT(path.size(), 20u);
+  const std::size_t scratch = p.expanded();
+  // The chair advances 3 cells and sees 3 new blocked cells just ahead on its path.
+  p.move_start(path[3]);
+  p.update_cells({path[5], path[6], path[7]});
+  plan_and_check(p);
+  const std::size_t repair = p.expanded();
+  DStarLite fresh(p.grid(), p.start(), p.goal());
+  fresh.plan();
+  EXPECT_NEAR(fresh.path_cost(), p.path_cost(), 1e-9);
+  EXPECT_GT(repair, 0u);
+  EXPECT_LT(repair * 20, scratch) << "repair " << repair << " vs scratch " << scratch;
+  EXPECT_LT(repair * 20, fresh.expanded()) << "repair " << repair << " vs " << fresh.expanded();
+  std::printf("scratch %zu, fresh %zu, repair %zu\n", scratch, fresh.expanded(), repair);
+}
+
+TEST(DStarLite, IsDeterministic) {
+  auto run = [] {
+    std::mt19937_64 rng(9);
+    OccupancyGrid g = random_grid(rng, 50, 50, 0.25);
+    g.set_blocked({0, 0}, false);
+    g.set_blocked({49, 49}, false);
+    DStarLite p(g, {0, 0}, {49, 49});
+    std::vector<std::size_t> expanded;
+    std::vector<std::vector<Cell>> paths;
+    for (int k = 0; k < 20; ++k) {
+      paths.push_back(p.plan());
+      expanded.push_back(p.expanded());
+      p.update_cells({random_cell(rng, p.grid()), random_cell(rng, p.grid())});
+    }
+    return std::make_pair(expanded, paths);
+  };
+  EXPECT_EQ(run(), run());
+}
+
+TEST(DStarLite, CopiesAreIndependentPlanners) {
+  DStarLite a(OccupancyGrid(10, 10), {0, 0}, {9, 0});
+  a.plan();
+  DStarLite b = a;
+  b.update_cells({{5, 0}, {5, 1}, {5, 2}, {5, 3}, {5, 4}, {5, 5}, {5, 6}, {5, 7}, {5, 8}});
+  EXPECT_NEAR((a.plan(), a.path_cost()), 9.0, 1e-12);
+  EXPECT_FALSE(a.grid().is_blocked({5, 0}));
+  plan_and_check(b);
+  // Through the one gap at (5, 9): (0,0) -> (4,9) -> (6,9) -> (9,0).
+  EXPECT_NEAR(b.path_cost(), 13.0 + 7.0 * kSqrt2, 1e-12);
+  DStarLite c(OccupancyGrid(2, 2), {0, 0}, {1, 1});
+  c = b;
+  EXPECT_EQ(c.plan(), b.plan());
+}
+
+TEST(DStarLite, OneRowCorridor) {
+  DStarLite p(OccupancyGrid(1, 10), {0, 0}, {0, 9});
+  EXPECT_EQ(p.plan().size(), 10u);
+  EXPECT_NEAR(p.path_cost(), 9.0, 1e-12);
+  p.update_cells({{0, 5}});
+  EXPECT_TRUE(p.plan().empty());
+  p.move_start({0, 7});
+  plan_and_check(p);
+  EXPECT_NEAR(p.path_cost(), 2.0, 1e-12);
+}
+
+TEST(DStarLite, MemoryIsTwentyBytesPerCellPlusTheQueue) {
+  DStarLite p(OccupancyGrid(300, 200), {0, 0}, {299, 199});
+  p.plan();
+  const std::size_t n = 300 * 200;
+  EXPECT_GE(p.memory_bytes(), n * 20);
+  // The queue holds at most a frontier here, far below one entry per cell.
+  EXPECT_LT(p.memory_bytes(), n * 20 + n * 24 / 4);
+}

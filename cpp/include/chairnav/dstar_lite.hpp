@@ -28,36 +28,62 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal);
 
 /// Incremental planner: after `update_cells` / `move_start`, the next `plan()` repairs the
 /// previous search instead of starting over.
+///
+/// The optimised D* Lite of Koenig & Likhachev (2002), Fig. 4: a backward search from the goal,
+/// priorities [min(g, rhs) + h(start, s) + km; min(g, rhs)] with the key modifier km, an indexed
+/// 4-ary heap and flat g / rhs arrays (no allocation per node). A changed cell updates the rhs of
+/// itself and its 8 neighbours: those are exactly the vertices whose edges it alters, including the
+/// diagonals between its orthogonal neighbours whose corner-cutting status it decides.
+///
+/// Memory: 20 bytes per cell (g, rhs, queue index) plus 24 bytes per queued vertex, plus the
+/// grid's 1 byte per cell. Copies are independent planners (deep copies).
 class DStarLite {
  public:
   /// Plans on `grid` (its blocked flags are the configuration space) from `start` to `goal`.
-  /// Throws InvalidArgument for a start/goal outside the grid or on a blocked cell.
+  /// Throws InvalidArgument for a start/goal outside the grid or on a blocked cell, e.g.
+  /// "start (12, 40) is outside the 10x10 grid" or "goal (3, 4) is blocked".
   DStarLite(OccupancyGrid grid, const Cell& start, const Cell& goal);
+  ~DStarLite();
+  DStarLite(const DStarLite& other);
+  DStarLite& operator=(const DStarLite& other);
+  DStarLite(DStarLite&& other) noexcept;
+  DStarLite& operator=(DStarLite&& other) noexcept;
 
   /// The optimal path start..goal inclusive; empty when the goal is unreachable.
   std::vector<Cell> plan();
   /// Cost of the last plan [cells]; infinity when there is no path.
   double path_cost() const;
 
-  /// Blocks (or frees) `cells`. Out-of-bounds cells throw InvalidArgument. Blocking the cell the
-  /// chair stands on or the goal is allowed: the next plan() then reports no path.
+  /// Blocks (or frees) `cells`. Out-of-bounds cells throw InvalidArgument (before anything
+  /// changes). Blocking the cell the chair stands on or the goal is allowed: plan() then reports
+  /// no path until it is freed again. Cells already in the requested state cost nothing.
   void update_cells(const std::vector<Cell>& cells, bool blocked = true);
-  /// Sets each cell to its own flag (`blocked.size()` must equal `cells.size()`).
+  /// Sets each cell to its own flag (`blocked.size()` must equal `cells.size()`); a cell listed
+  /// twice takes its last flag.
   void update_cells(const std::vector<Cell>& cells, const std::vector<bool>& blocked);
-  /// The chair moved to `start` (it need not be adjacent to the old start).
+  /// The chair moved to `start` (it need not be adjacent to the old start). Out of bounds throws;
+  /// a blocked cell is accepted (plan() then reports no path), as for update_cells.
   void move_start(const Cell& start);
 
+  /// The grid with every update applied.
   const OccupancyGrid& grid() const;
   const Cell& start() const;
   const Cell& goal() const;
-  /// Nodes expanded by the last plan().
+  /// Nodes expanded by the last plan() (0 when nothing changed since the plan before).
   std::size_t expanded() const;
   /// Nodes expanded since construction.
   std::size_t total_expanded() const;
+  /// Number of plan() calls so far.
+  std::size_t plans() const;
+  /// Vertices in the priority queue now.
+  std::size_t queue_size() const;
+  /// Bytes held by the search state: g, rhs, the queue's index and entries (capacity), and the
+  /// update scratch buffer; excludes the grid itself (grid().size() bytes).
+  std::size_t memory_bytes() const;
 
  private:
   struct Impl;
-  std::shared_ptr<Impl> impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace chairnav

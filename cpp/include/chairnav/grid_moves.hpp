@@ -1,0 +1,90 @@
+#pragma once
+/// The move rules shared by A* and D* Lite: 8-connected moves costing 1 and sqrt(2) cells, no
+/// corner cutting, octile heuristic.
+///
+/// Costs are held as 64-bit fixed point (kOrthogonal = 2^30 units per cell). Integer costs make
+/// every comparison exact, so the two planners see identical ties, the octile heuristic is exactly
+/// consistent, and D* Lite's "rhs(s) == c(s, u) + g(u)" tests (Koenig & Likhachev 2002, Fig. 4) are
+/// exact rather than subject to rounding. Why this loses nothing: kDiagonal = round(sqrt(2) 2^30)
+/// is off by eps = 1.1e-11 cells per diagonal. Two step mixes (a, b) != (a', b') of 1s and sqrt(2)s
+/// can only be ordered differently in fixed point than in exact arithmetic if their true costs
+/// differ by less than q eps, q = |b - b'|; but |a - a' + q sqrt(2)| >= 1 / (3 q) for integers
+/// (Pell), so that needs q > 170 000 diagonal steps. Reported costs are recomputed in double from
+/// the path's step counts, so they are the exact sums of 1s and sqrt(2)s.
+
+#include <cstdint>
+#include <cstdlib>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "chairnav/errors.hpp"
+#include "chairnav/grid.hpp"
+
+namespace chairnav::detail {
+
+/// Fixed-point cost [2^-30 cells].
+using Cost = std::int64_t;
+
+constexpr Cost kOrthogonal = Cost{1} << 30;  ///< one cell
+constexpr Cost kDiagonal = 1518500250;       ///< round(sqrt(2) * 2^30)
+/// "Unreachable". Far below the int64 limit so that g + c + h + km never overflows.
+constexpr Cost kInfinity = std::numeric_limits<Cost>::max() / 4;
+
+/// Octile distance between (r0, c0) and (r1, c1): the exact obstacle-free 8-connected path cost,
+/// hence an admissible and consistent heuristic.
+inline Cost octile(int r0, int c0, int r1, int c1) {
+  const int dr = std::abs(r0 - r1);
+  const int dc = std::abs(c0 - c1);
+  const int lo = dr < dc ? dr : dc;
+  const int hi = dr < dc ? dc : dr;
+  return static_cast<Cost>(hi - lo) * kOrthogonal + static_cast<Cost>(lo) * kDiagonal;
+}
+
+/// Calls `f(index, row, col, move_cost)` for every legal move out of cell (r, c) of a rows x cols
+/// row-major grid (`blocked` nonzero = blocked). A blocked cell has no moves; a diagonal needs both
+/// orthogonal cells beside it free (no corner cutting). Moves are symmetric, so these are both the
+/// successors and the predecessors of the cell. The order is fixed (N, S, W, E, then the
+/// diagonals), which keeps every search deterministic.
+template <class F>
+inline void for_each_move(const std::uint8_t* blocked, int rows, int cols, int r, int c, F&& f) {
+  const int i = r * cols + c;
+  if (blocked[i]) return;
+  const bool n = r > 0 && !blocked[i - cols];
+  const bool s = r + 1 < rows && !blocked[i + cols];
+  const bool w = c > 0 && !blocked[i - 1];
+  const bool e = c + 1 < cols && !blocked[i + 1];
+  if (n) f(i - cols, r - 1, c, kOrthogonal);
+  if (s) f(i + cols, r + 1, c, kOrthogonal);
+  if (w) f(i - 1, r, c - 1, kOrthogonal);
+  if (e) f(i + 1, r, c + 1, kOrthogonal);
+  if (n && w && !blocked[i - cols - 1]) f(i - cols - 1, r - 1, c - 1, kDiagonal);
+  if (n && e && !blocked[i - cols + 1]) f(i - cols + 1, r - 1, c + 1, kDiagonal);
+  if (s && w && !blocked[i + cols - 1]) f(i + cols - 1, r + 1, c - 1, kDiagonal);
+  if (s && e && !blocked[i + cols + 1]) f(i + cols + 1, r + 1, c + 1, kDiagonal);
+}
+
+/// Throws InvalidArgument naming `what` ("start", "goal") when `cell` is outside `grid`
+/// ("start (12, 40) is outside the 10x10 grid") or blocked ("goal (3, 4) is blocked").
+inline void check_free_endpoint(const OccupancyGrid& grid, const Cell& cell, const char* what) {
+  grid.check_in_bounds(cell, what);
+  if (grid.blocked_unchecked(cell.row, cell.col)) {
+    throw InvalidArgument(std::string(what) + " " + to_string(cell) + " is blocked");
+  }
+}
+
+/// Cost of a cell path [cells] as the sum of its 1 and sqrt(2) steps (0 for one cell, infinity for
+/// an empty path). The path is assumed valid.
+inline double path_length_cells(const std::vector<Cell>& path) {
+  if (path.empty()) return std::numeric_limits<double>::infinity();
+  long orthogonal = 0;
+  long diagonal = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const bool diag = path[k].row != path[k - 1].row && path[k].col != path[k - 1].col;
+    (diag ? diagonal : orthogonal) += 1;
+  }
+  constexpr double kSqrt2 = 1.41421356237309504880;
+  return static_cast<double>(orthogonal) + kSqrt2 * static_cast<double>(diagonal);
+}
+
+}  // namespace chairnav::detail

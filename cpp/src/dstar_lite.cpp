@@ -120,19 +120,24 @@ struct DStarLite::Impl {
   }
 
   // Follows argmin c(s, s') + g(s') from the start, which Koenig & Likhachev prove is a shortest
-  // path once compute_shortest_path() has returned with rhs(start) finite.
+  // path once compute_shortest_path() has returned with rhs(start) finite. Among equally good
+  // successors it keeps the previous step's direction: fewer turns, fewer way-points.
   std::vector<Cell> extract_path() const {
     std::vector<Cell> path{start};
     int v = grid.index(start);
     int r = start.row;
     int c = start.col;
+    int dr = 0;
+    int dc = 0;
     const std::size_t limit = grid.size();
     while (v != goal_index) {
       Cost best = kInfinity;
       int bv = -1, br = 0, bc = 0;
       detail::for_each_move(blocked(), rows, cols, r, c, [&](int w, int wr, int wc, Cost step) {
-        if (g[w] < kInfinity && g[w] + step < best) {
-          best = g[w] + step;
+        if (g[w] >= kInfinity) return;
+        const Cost cand = g[w] + step;
+        if (cand < best || (cand == best && wr - r == dr && wc - c == dc)) {
+          best = cand;
           bv = w;
           br = wr;
           bc = wc;
@@ -141,6 +146,8 @@ struct DStarLite::Impl {
       // Both guards are unreachable when the search invariants hold; they turn a bug into
       // "no path" instead of an endless loop.
       if (bv < 0 || path.size() > limit) return {};
+      dr = br - r;
+      dc = bc - c;
       v = bv;
       r = br;
       c = bc;

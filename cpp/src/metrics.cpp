@@ -123,10 +123,10 @@ Metrics compute_metrics(const Trajectory& tr, int replans) {
   for (double c : tr.compute_time) {
     if (std::isnan(c)) continue;
     sum += c;
-    m.max_compute_time = std::max(m.max_compute_time, c);
+    m.compute_time_max = std::max(m.compute_time_max, c);
     ++count;
   }
-  m.mean_compute_time = count ? sum / static_cast<double>(count) : 0.0;
+  m.compute_time_mean = count ? sum / static_cast<double>(count) : 0.0;
   return m;
 }
 

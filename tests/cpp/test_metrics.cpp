@@ -54,7 +54,7 @@ TEST(Metrics, StraightLineAtConstantSpeed) {
   EXPECT_EQ(m.angular_jerk_rms, 0.0);
   EXPECT_EQ(m.replans, 3);
   EXPECT_TRUE(std::isinf(m.min_clearance));
-  EXPECT_EQ(m.mean_compute_time, 0.0);
+  EXPECT_EQ(m.compute_time_mean, 0.0);
 }
 
 TEST(Metrics, CircleAtConstantCommandHasChordLengthAndZeroJerk) {
@@ -133,8 +133,8 @@ TEST(Metrics, ClearanceAndComputeTimeSkipNaN) {
   tr.compute_time = {0.01, 0.03, 0.02, 0.02, std::nan("")};
   const Metrics m = compute_metrics(tr);
   EXPECT_DOUBLE_EQ(m.min_clearance, 0.4);
-  EXPECT_DOUBLE_EQ(m.mean_compute_time, 0.02);
-  EXPECT_DOUBLE_EQ(m.max_compute_time, 0.03);
+  EXPECT_DOUBLE_EQ(m.compute_time_mean, 0.02);
+  EXPECT_DOUBLE_EQ(m.compute_time_max, 0.03);
 }
 
 TEST(Metrics, SingleSampleHasZeroFigures) {

@@ -43,8 +43,8 @@ struct Metrics {
   double angular_jerk_max{0.0};         ///< max |d2w/dt2| [rad/s^3]
   double min_clearance{std::numeric_limits<double>::infinity()};  ///< [m]; inf when not recorded
   int replans{0};                       ///< re-plans of the global path during the run
-  double mean_compute_time{0.0};        ///< mean planner time per control step [s]
-  double max_compute_time{0.0};         ///< [s]
+  double compute_time_mean{0.0};        ///< mean planner time per control step [s]
+  double compute_time_max{0.0};         ///< [s]
 };
 
 /// Computes the figures of `trajectory`; `replans` is passed through. Throws InvalidArgument for

@@ -1,6 +1,538 @@
-// Placeholder: filled by its issue.
+// Bindings for the range sensor, the trajectory metrics and the closed-loop navigator.
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
 #include "bindings.hpp"
+#include "chairnav/errors.hpp"
+#include "chairnav/metrics.hpp"
+#include "chairnav/navigator.hpp"
+#include "chairnav/sensor.hpp"
+
+// The local planners arrive with their own issue; until a header exists its planner name is
+// reported as unavailable instead of breaking this file's build.
+#if __has_include("chairnav/pso_planner.hpp")
+#include "chairnav/pso_planner.hpp"
+#define CHAIRNAV_HAVE_PSO 1
+#endif
+#if __has_include("chairnav/potential_field_planner.hpp")
+#include "chairnav/potential_field_planner.hpp"
+#define CHAIRNAV_HAVE_PF 1
+#endif
+#if __has_include("chairnav/dwa_planner.hpp")
+#include "chairnav/dwa_planner.hpp"
+#define CHAIRNAV_HAVE_DWA 1
+#endif
+
+namespace py = pybind11;
+using namespace chairnav;
 
 namespace chairnav_py {
-void bind_navigation(pybind11::module_& /*m*/) {}
+
+namespace {
+
+Vec2 xy_from(const py::handle& obj, const char* what) {
+  if (!py::isinstance<py::str>(obj)) {
+    auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
+    if (a && a.size() == 2) return {a.data()[0], a.data()[1]};
+  }
+  throw InvalidArgument(std::string(what) + " must be a pair of numbers (x, y), got " +
+                        py::repr(obj).cast<std::string>());
+}
+
+// A Pose2, or any (x, y, theta) sequence.
+Pose2 pose_from(const py::handle& obj, const char* what) {
+  if (py::isinstance<Pose2>(obj)) return obj.cast<Pose2>();
+  if (!py::isinstance<py::str>(obj)) {
+    auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
+    if (a && a.size() == 3) return {a.data()[0], a.data()[1], a.data()[2]};
+  }
+  throw InvalidArgument(std::string(what) + " must be a Pose2 or (x, y, theta), got " +
+                        py::repr(obj).cast<std::string>());
+}
+
+Aabb2 bounds_from(const py::handle& obj) {
+  if (py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj) && py::len(obj) == 2) {
+    auto seq = py::reinterpret_borrow<py::sequence>(obj);
+    try {
+      const Vec2 xs = xy_from(seq[0], "bounds x range");
+      const Vec2 ys = xy_from(seq[1], "bounds y range");
+      return {{xs.x(), ys.x()}, {xs.y(), ys.y()}};
+    } catch (const InvalidArgument&) {
+      // Fall through to the message that shows the expected shape.
+    }
+  }
+  throw InvalidArgument("bounds must be ((xmin, xmax), (ymin, ymax)), got " +
+                        py::repr(obj).cast<std::string>());
+}
+
+std::vector<double> doubles_from(const py::handle& obj, const char* what) {
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
+  if (!a || a.ndim() != 1) {
+    throw InvalidArgument(std::string(what) + " must be a 1-D array of numbers");
+  }
+  return {a.data(), a.data() + a.size()};
+}
+
+py::array_t<double> to_array(const std::vector<double>& v) {
+  py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), out.mutable_data());
+  return out;
+}
+
+py::array_t<double> points_array(const std::vector<Vec2>& pts) {
+  py::array_t<double> out({static_cast<py::ssize_t>(pts.size()), py::ssize_t{2}});
+  auto* p = out.mutable_data();
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    p[2 * i] = pts[i].x();
+    p[2 * i + 1] = pts[i].y();
+  }
+  return out;
+}
+
+py::array_t<std::int64_t> cells_array(const std::vector<Cell>& cells) {
+  py::array_t<std::int64_t> out({static_cast<py::ssize_t>(cells.size()), py::ssize_t{2}});
+  auto* p = out.mutable_data();
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    p[2 * i] = cells[i].row;
+    p[2 * i + 1] = cells[i].col;
+  }
+  return out;
+}
+
+py::dict plan_dict(const PlanRecord& r) {
+  py::dict d;
+  d["t"] = r.t;
+  d["path"] = cells_array(r.path);
+  d["waypoints"] = points_array(r.waypoints);
+  d["cost"] = r.cost;
+  d["expanded"] = r.expanded;
+  d["compute_time"] = r.compute_time;
+  d["new_cells"] = r.new_cells;
+  return d;
+}
+
+py::dict metrics_dict(const Metrics& m) {
+  py::dict d;
+  d["path_length"] = m.path_length;
+  d["duration"] = m.duration;
+  d["w_min"] = m.w_min;
+  d["w_max"] = m.w_max;
+  d["w_std"] = m.w_std;
+  d["sum_abs_dw"] = m.sum_abs_dw;
+  d["linear_acc_rms"] = m.linear_acc_rms;
+  d["linear_acc_max"] = m.linear_acc_max;
+  d["linear_jerk_rms"] = m.linear_jerk_rms;
+  d["linear_jerk_max"] = m.linear_jerk_max;
+  d["angular_acc_rms"] = m.angular_acc_rms;
+  d["angular_acc_max"] = m.angular_acc_max;
+  d["angular_jerk_rms"] = m.angular_jerk_rms;
+  d["angular_jerk_max"] = m.angular_jerk_max;
+  d["min_clearance"] = m.min_clearance;
+  d["replans"] = m.replans;
+  d["compute_time_mean"] = m.compute_time_mean;
+  d["compute_time_max"] = m.compute_time_max;
+  return d;
+}
+
+py::dict samples_dict(const std::vector<NavSample>& s) {
+  const std::size_t n = s.size();
+  std::vector<double> t(n), x(n), y(n), th(n), v(n), w(n), wx(n), wy(n), cl(n), lt(n), gt(n), ct(n);
+  py::array_t<std::int64_t> wi(static_cast<py::ssize_t>(n));
+  auto* wip = wi.mutable_data();
+  for (std::size_t k = 0; k < n; ++k) {
+    t[k] = s[k].t;
+    x[k] = s[k].pose.x;
+    y[k] = s[k].pose.y;
+    th[k] = s[k].pose.theta;
+    v[k] = s[k].command.v;
+    w[k] = s[k].command.w;
+    wx[k] = s[k].waypoint.x();
+    wy[k] = s[k].waypoint.y();
+    wip[k] = s[k].waypoint_index;
+    cl[k] = s[k].clearance;
+    lt[k] = s[k].local_time;
+    gt[k] = s[k].global_time;
+    ct[k] = s[k].local_time + s[k].global_time;
+  }
+  py::dict d;
+  d["t"] = to_array(t);
+  d["x"] = to_array(x);
+  d["y"] = to_array(y);
+  d["theta"] = to_array(th);
+  d["v"] = to_array(v);
+  d["w"] = to_array(w);
+  d["waypoint_x"] = to_array(wx);
+  d["waypoint_y"] = to_array(wy);
+  d["waypoint_index"] = wi;
+  d["clearance"] = to_array(cl);
+  d["local_compute_time"] = to_array(lt);
+  d["global_compute_time"] = to_array(gt);
+  d["compute_time"] = to_array(ct);
+  return d;
+}
+
+template <typename P, typename = void>
+struct has_seed : std::false_type {};
+template <typename P>
+struct has_seed<P, std::void_t<decltype(std::declval<P&>().seed)>> : std::true_type {};
+
+bool same_limits(const UnicycleLimits& a, const UnicycleLimits& b) {
+  return a.max_linear_velocity == b.max_linear_velocity &&
+         a.max_angular_velocity == b.max_angular_velocity &&
+         a.max_linear_acceleration == b.max_linear_acceleration &&
+         a.max_angular_acceleration == b.max_angular_acceleration;
+}
+
+// The planner's params, checked against the navigator's dt and limits (None: the defaults with
+// the navigator's dt and limits). `seed` replaces the planner's seed when it has one.
+template <typename Params>
+Params planner_params(const py::object& obj, const char* type, const std::string& name,
+                      const NavigatorParams& nav, const std::optional<std::uint64_t>& seed) {
+  Params p;
+  if (obj.is_none()) {
+    p.dt = nav.dt;
+    p.limits = nav.limits;
+  } else {
+    if (!py::detail::get_type_info(typeid(Params))) {
+      throw InvalidArgument(std::string(type) + " is not bound in this module");
+    }
+    if (!py::isinstance<Params>(obj)) {
+      throw InvalidArgument("planner_params for \"" + name + "\" must be a " + type + ", got " +
+                            py::repr(py::type::of(obj)).cast<std::string>());
+    }
+    p = obj.cast<Params>();
+    if (p.dt != nav.dt) {
+      throw InvalidArgument("planner dt " + detail::fmt(p.dt) + " differs from the navigator's dt " +
+                            detail::fmt(nav.dt) + ": set both to the same control period");
+    }
+    if (!same_limits(p.limits, nav.limits)) {
+      throw InvalidArgument("planner limits differ from the navigator's limits: set both to the "
+                            "chair's UnicycleLimits");
+    }
+  }
+  if constexpr (has_seed<Params>::value) {
+    if (seed) p.seed = *seed;
+  }
+  return p;
+}
+
+std::unique_ptr<LocalPlanner> make_planner(const std::string& name, const py::object& params,
+                                           const Footprint& fp, const NavigatorParams& nav,
+                                           const std::optional<std::uint64_t>& seed) {
+  (void)params;
+  (void)fp;
+  (void)nav;
+  (void)seed;
+#ifdef CHAIRNAV_HAVE_PSO
+  if (name == "pso") {
+    return std::make_unique<PsoPlanner>(
+        planner_params<PsoParams>(params, "PsoParams", name, nav, seed), fp);
+  }
+#endif
+#ifdef CHAIRNAV_HAVE_PF
+  if (name == "potential-field") {
+    return std::make_unique<PotentialFieldPlanner>(
+        planner_params<PotentialFieldParams>(params, "PotentialFieldParams", name, nav, seed), fp);
+  }
+#endif
+#ifdef CHAIRNAV_HAVE_DWA
+  if (name == "dwa") {
+    return std::make_unique<DwaPlanner>(
+        planner_params<DwaParams>(params, "DwaParams", name, nav, seed), fp);
+  }
+#endif
+  if (name == "pso" || name == "potential-field" || name == "dwa") {
+    throw InvalidArgument("planner \"" + name + "\" is not built into this module");
+  }
+  throw InvalidArgument("unknown planner \"" + name +
+                        "\" (expected \"pso\", \"potential-field\" or \"dwa\")");
+}
+
+std::string sensor_repr(const SensorParams& p) {
+  std::ostringstream s;
+  s << "SensorParams(beams=" << p.beams << ", field_of_view=" << p.field_of_view
+    << ", max_range=" << p.max_range << ", range_noise_std=" << p.range_noise_std
+    << ", mounting=(" << p.mounting.x << ", " << p.mounting.y << ", " << p.mounting.theta
+    << "), seed=" << p.seed << ")";
+  return s.str();
+}
+
+}  // namespace
+
+void bind_navigation(py::module_& m) {
+  // ------------------------------------------------------------------------------------------
+  // Sensor
+  const SensorParams sd{};
+  py::class_<SensorParams>(m, "SensorParams", "Range-finder parameters.")
+      .def(py::init([](int beams, double fov, double max_range, double noise,
+                       const py::object& mounting, std::uint64_t seed) {
+             SensorParams p;
+             p.beams = beams;
+             p.field_of_view = fov;
+             p.max_range = max_range;
+             p.range_noise_std = noise;
+             p.mounting = pose_from(mounting, "mounting");
+             p.seed = seed;
+             p.validate();
+             return p;
+           }),
+           py::arg("beams") = sd.beams, py::arg("field_of_view") = sd.field_of_view,
+           py::arg("max_range") = sd.max_range, py::arg("range_noise_std") = sd.range_noise_std,
+           py::arg("mounting") = py::make_tuple(0.0, 0.0, 0.0), py::arg("seed") = sd.seed,
+           "beams [-]; field_of_view [rad] centred on the heading, at most 2 pi; max_range [m]; "
+           "range_noise_std: Gaussian noise on each hit range [m]; mounting: sensor pose in the "
+           "body frame, Pose2 or (x, y, theta) [m, rad]; seed of the noise.")
+      .def_readwrite("beams", &SensorParams::beams, "number of beams")
+      .def_readwrite("field_of_view", &SensorParams::field_of_view, "[rad]")
+      .def_readwrite("max_range", &SensorParams::max_range, "[m]")
+      .def_readwrite("range_noise_std", &SensorParams::range_noise_std, "[m]")
+      .def_property(
+          "mounting", [](const SensorParams& p) { return p.mounting; },
+          [](SensorParams& p, const py::object& v) { p.mounting = pose_from(v, "mounting"); },
+          "sensor pose in the body frame [m, rad]")
+      .def_readwrite("seed", &SensorParams::seed, "seed of the range noise")
+      .def("validate", &SensorParams::validate, "Raise ValueError naming the first bad field.")
+      .def("__repr__", &sensor_repr);
+
+  py::class_<Scan>(m, "Scan", "One range scan: per-beam arrays and the hits.")
+      .def_readonly("origin", &Scan::origin, "world pose of the sensor [m, rad]")
+      .def_property_readonly("angles", [](const Scan& s) { return to_array(s.angles); },
+                             "world direction of each beam (beams,) [rad]")
+      .def_property_readonly("ranges", [](const Scan& s) { return to_array(s.ranges); },
+                             "measured range of each beam, max_range when nothing returned (beams,) [m]")
+      .def_property_readonly("hit",
+                             [](const Scan& s) {
+                               py::array_t<bool> a(static_cast<py::ssize_t>(s.hit.size()));
+                               for (std::size_t i = 0; i < s.hit.size(); ++i) a.mutable_data()[i] = s.hit[i];
+                               return a;
+                             },
+                             "whether each beam returned (beams,) bool")
+      .def_property_readonly("points", [](const Scan& s) { return points_array(s.points); },
+                             "hit points (N, 2) [m]")
+      .def_property_readonly("hit_ranges", [](const Scan& s) { return to_array(s.hit_ranges); },
+                             "ranges of the hits (N,) [m]")
+      .def_property_readonly("hit_beams",
+                             [](const Scan& s) {
+                               py::array_t<std::int64_t> a(static_cast<py::ssize_t>(s.hit_beams.size()));
+                               std::copy(s.hit_beams.begin(), s.hit_beams.end(), a.mutable_data());
+                               return a;
+                             },
+                             "beam index of each hit (N,)")
+      .def_property_readonly("cells", [](const Scan& s) { return cells_array(s.cells); },
+                             "grid cells the hits fall in, each once (K, 2) (row, col)");
+
+  py::class_<RangeSensor>(m, "RangeSensor", R"doc(
+A planar range finder ray-cast against a world (all its obstacles, known or not).
+
+Each beam is cast with World.ray_cast (FCL broadphase candidates, exact ray-shape intersection).)doc")
+      .def(py::init<const SensorParams&>(), py::arg("params") = SensorParams{})
+      .def_property_readonly("params", &RangeSensor::params)
+      .def("beam_angles", [](const RangeSensor& s) { return to_array(s.beam_angles()); },
+           "Beam directions in the sensor frame (beams,) [rad].")
+      .def("sensor_pose", &RangeSensor::sensor_pose, py::arg("pose"),
+           "World pose of the sensor on a chair at `pose` [m, rad].")
+      .def(
+          "scan",
+          [](RangeSensor& s, const World& w, const py::object& pose, const py::object& grid) {
+            const Pose2 p = pose_from(pose, "pose");
+            if (grid.is_none()) return s.scan(w, p);
+            return s.scan(w, p, grid.cast<const OccupancyGrid&>());
+          },
+          py::arg("world"), py::arg("pose"), py::arg("grid") = py::none(),
+          "Scan `world` from a chair at `pose`; with `grid`, also the cells the hits mark. "
+          "Advances the noise generator.")
+      .def("reseed", &RangeSensor::reseed, py::arg("seed"), "Restart the noise generator.");
+
+  // ------------------------------------------------------------------------------------------
+  // Metrics
+  py::class_<Metrics>(m, "Metrics", "Figures of merit of a trajectory.")
+      .def_readonly("path_length", &Metrics::path_length, "[m]")
+      .def_readonly("duration", &Metrics::duration, "[s]")
+      .def_readonly("w_min", &Metrics::w_min, "[rad/s]")
+      .def_readonly("w_max", &Metrics::w_max, "[rad/s]")
+      .def_readonly("w_std", &Metrics::w_std, "population standard deviation [rad/s]")
+      .def_readonly("sum_abs_dw", &Metrics::sum_abs_dw, "sum of |w_{k+1} - w_k| [rad/s]")
+      .def_readonly("linear_acc_rms", &Metrics::linear_acc_rms, "[m/s^2]")
+      .def_readonly("linear_acc_max", &Metrics::linear_acc_max, "[m/s^2]")
+      .def_readonly("linear_jerk_rms", &Metrics::linear_jerk_rms, "[m/s^3]")
+      .def_readonly("linear_jerk_max", &Metrics::linear_jerk_max, "[m/s^3]")
+      .def_readonly("angular_acc_rms", &Metrics::angular_acc_rms, "[rad/s^2]")
+      .def_readonly("angular_acc_max", &Metrics::angular_acc_max, "[rad/s^2]")
+      .def_readonly("angular_jerk_rms", &Metrics::angular_jerk_rms, "[rad/s^3]")
+      .def_readonly("angular_jerk_max", &Metrics::angular_jerk_max, "[rad/s^3]")
+      .def_readonly("min_clearance", &Metrics::min_clearance, "[m]; inf when not recorded")
+      .def_readonly("replans", &Metrics::replans)
+      .def_readonly("compute_time_mean", &Metrics::compute_time_mean, "per control step [s]")
+      .def_readonly("compute_time_max", &Metrics::compute_time_max, "[s]")
+      .def("as_dict", &metrics_dict, "The figures as a dict.")
+      .def("__repr__", [](const Metrics& mt) {
+        return "Metrics(" + py::repr(metrics_dict(mt)).cast<std::string>() + ")";
+      });
+
+  m.def(
+      "compute_metrics",
+      [](const py::object& t, const py::object& x, const py::object& y, const py::object& theta,
+         const py::object& v, const py::object& w, const py::object& clearance,
+         const py::object& compute_time, int replans) {
+        Trajectory tr;
+        tr.t = doubles_from(t, "t");
+        tr.x = doubles_from(x, "x");
+        tr.y = doubles_from(y, "y");
+        tr.theta = doubles_from(theta, "theta");
+        tr.v = doubles_from(v, "v");
+        tr.w = doubles_from(w, "w");
+        if (!clearance.is_none()) tr.clearance = doubles_from(clearance, "clearance");
+        if (!compute_time.is_none()) tr.compute_time = doubles_from(compute_time, "compute_time");
+        return compute_metrics(tr, replans);
+      },
+      py::arg("t"), py::arg("x"), py::arg("y"), py::arg("theta"), py::arg("v"), py::arg("w"),
+      py::arg("clearance") = py::none(), py::arg("compute_time") = py::none(),
+      py::arg("replans") = 0, R"doc(
+Figures of a sampled trajectory: t [s], x, y [m], theta [rad], v [m/s], w [rad/s] (1-D, same
+length), optional clearance [m] and compute_time [s] per sample (NaN entries skipped). Derivatives
+are finite differences of the samples (acceleration between samples, jerk between those).)doc");
+
+  // ------------------------------------------------------------------------------------------
+  // Navigator
+  const NavigatorParams nd{};
+  py::class_<NavigatorParams>(m, "NavigatorParams", R"doc(
+Parameters of the closed loop. Configuration space: a cell is blocked when an obstacle overlaps it
+or its centre lies within inflation_radius of one (exact distances); the automatic radius
+(inflation_radius < 0) is half the chair's width, or its radius, plus inflation_margin.)doc")
+      .def(py::init([](double dt, const UnicycleLimits& limits, Integration integration,
+                       double goal_tolerance, double waypoint_radius, double max_time,
+                       bool use_global_planner, double inflation_radius, double inflation_margin,
+                       bool line_of_sight, bool switch_on_line_of_sight) {
+             NavigatorParams p;
+             p.dt = dt;
+             p.limits = limits;
+             p.integration = integration;
+             p.goal_tolerance = goal_tolerance;
+             p.waypoint_radius = waypoint_radius;
+             p.max_time = max_time;
+             p.use_global_planner = use_global_planner;
+             p.inflation_radius = inflation_radius;
+             p.inflation_margin = inflation_margin;
+             p.line_of_sight = line_of_sight;
+             p.switch_on_line_of_sight = switch_on_line_of_sight;
+             p.validate();
+             return p;
+           }),
+           py::arg("dt") = nd.dt, py::arg("limits") = nd.limits,
+           py::arg("integration") = nd.integration, py::arg("goal_tolerance") = nd.goal_tolerance,
+           py::arg("waypoint_radius") = nd.waypoint_radius, py::arg("max_time") = nd.max_time,
+           py::arg("use_global_planner") = nd.use_global_planner,
+           py::arg("inflation_radius") = nd.inflation_radius,
+           py::arg("inflation_margin") = nd.inflation_margin,
+           py::arg("line_of_sight") = nd.line_of_sight,
+           py::arg("switch_on_line_of_sight") = nd.switch_on_line_of_sight,
+           "dt: control period [s]; limits: the chair's UnicycleLimits; integration of the motion; "
+           "goal_tolerance [m]; waypoint_radius: switch within this distance [m]; max_time [s]; "
+           "use_global_planner (False: the goal is the only way-point); inflation_radius [m] "
+           "(negative: automatic); inflation_margin [m]; line_of_sight way-point shortcuts; "
+           "switch_on_line_of_sight: switch way-points once the next one is in straight view.")
+      .def_readwrite("dt", &NavigatorParams::dt, "[s]")
+      .def_readwrite("limits", &NavigatorParams::limits)
+      .def_readwrite("integration", &NavigatorParams::integration)
+      .def_readwrite("goal_tolerance", &NavigatorParams::goal_tolerance, "[m]")
+      .def_readwrite("waypoint_radius", &NavigatorParams::waypoint_radius, "[m]")
+      .def_readwrite("max_time", &NavigatorParams::max_time, "[s]")
+      .def_readwrite("use_global_planner", &NavigatorParams::use_global_planner)
+      .def_readwrite("inflation_radius", &NavigatorParams::inflation_radius, "[m]; < 0: automatic")
+      .def_readwrite("inflation_margin", &NavigatorParams::inflation_margin, "[m]")
+      .def_readwrite("line_of_sight", &NavigatorParams::line_of_sight)
+      .def_readwrite("switch_on_line_of_sight", &NavigatorParams::switch_on_line_of_sight)
+      .def("validate", &NavigatorParams::validate, "Raise ValueError naming the first bad field.");
+
+  py::class_<Navigator>(m, "Navigator", R"doc(
+The closed loop of the paper's Fig. 1: prior map (known obstacles) -> c-space grid -> D* Lite ->
+way-points -> local planner -> unicycle step -> sensor scan of the true world -> D* Lite update
+and re-plan when the path is blocked. The local planner and D* Lite see only the perceived world
+(known obstacles + boxes on the cells the sensor hit); the collision check uses the true world.)doc")
+      .def(py::init([](const World& world, const py::object& bounds, double resolution,
+                       const Footprint& footprint, const py::object& start, const py::object& goal,
+                       const std::string& planner, const py::object& planner_params,
+                       const py::object& sensor, const py::object& params,
+                       const std::optional<std::uint64_t>& seed) {
+             const NavigatorParams np =
+                 params.is_none() ? NavigatorParams{} : params.cast<NavigatorParams>();
+             np.validate();
+             SensorParams sp = sensor.is_none() ? SensorParams{} : sensor.cast<SensorParams>();
+             if (seed) sp.seed = *seed;
+             auto lp = make_planner(planner, planner_params, footprint, np, seed);
+             return std::make_unique<Navigator>(world, bounds_from(bounds), resolution, footprint,
+                                                pose_from(start, "start"), xy_from(goal, "goal"),
+                                                std::move(lp), sp, np);
+           }),
+           py::arg("world"), py::arg("bounds"), py::arg("resolution"), py::arg("footprint"),
+           py::arg("start"), py::arg("goal"), py::arg("planner") = "pso",
+           py::arg("planner_params") = py::none(), py::arg("sensor") = py::none(),
+           py::arg("params") = py::none(), py::arg("seed") = py::none(), R"doc(
+world: the true World (known + unknown obstacles; copied); bounds ((xmin, xmax), (ymin, ymax)) [m]
+and resolution [m/cell] of the planning grid; footprint: the chair; start: Pose2 or (x, y, theta);
+goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" with its params object (PsoParams,
+PotentialFieldParams, DwaParams; None: defaults with the navigator's dt and limits; otherwise its
+dt and limits must equal the navigator's); sensor: SensorParams; params: NavigatorParams; seed
+(optional) replaces the planner's and the sensor's seeds. Raises ValueError for a start or goal
+outside the bounds or inside an obstacle.)doc")
+      .def("step", [](Navigator& n) {
+             py::gil_scoped_release release;
+             return to_string(n.step());
+           },
+           "One control period; returns the status: \"running\", \"reached\", \"collision\", "
+           "\"no_path\" or \"timeout\".")
+      .def("run", [](Navigator& n) {
+             py::gil_scoped_release release;
+             return to_string(n.run());
+           },
+           "Step until the run ends (at the latest after max_time); returns the status. Releases "
+           "the GIL.")
+      .def_property_readonly("status", [](const Navigator& n) { return to_string(n.status()); })
+      .def_property_readonly("time", &Navigator::time, "[s]")
+      .def_property_readonly("pose", &Navigator::pose, "current pose [m, rad]")
+      .def_property_readonly("goal", [](const Navigator& n) { return py::make_tuple(n.goal().x(), n.goal().y()); },
+                             "[m]")
+      .def_property_readonly("footprint", &Navigator::footprint)
+      .def_property_readonly("params", &Navigator::params)
+      .def_property_readonly("inflation_radius", &Navigator::inflation_radius, "c-space inflation in use [m]")
+      .def_property_readonly("planner", [](const Navigator& n) { return n.planner().name(); },
+                             "the local planner's name")
+      .def("samples", [](const Navigator& n) { return samples_dict(n.samples()); }, R"doc(
+The records as numpy arrays, one entry per control step plus the final state: t [s], x, y [m],
+theta [rad], v [m/s], w [rad/s] (the command applied from t on), waypoint_x, waypoint_y [m],
+waypoint_index, clearance to the true world [m], local_compute_time, global_compute_time and their
+sum compute_time [s] (NaN for the final state).)doc")
+      .def_property_readonly("initial_plan", [](const Navigator& n) { return plan_dict(n.initial_plan()); },
+                             "The plan on the prior map: dict t, path (K, 2) cells, waypoints (M, 2) [m], "
+                             "cost [cells], expanded, compute_time [s], new_cells.")
+      .def_property_readonly("replans",
+                             [](const Navigator& n) {
+                               py::list out;
+                               for (const auto& r : n.replans()) out.append(plan_dict(r));
+                               return out;
+                             },
+                             "Every re-plan, as dicts like initial_plan.")
+      .def_property_readonly("path", [](const Navigator& n) { return cells_array(n.path()); },
+                             "current cell path (K, 2)")
+      .def_property_readonly("waypoints", [](const Navigator& n) { return points_array(n.waypoints()); },
+                             "current way-points (M, 2) [m]")
+      .def_property_readonly("waypoint_index", &Navigator::waypoint_index)
+      .def_property_readonly("sensed_cells", [](const Navigator& n) { return cells_array(n.sensed_cells()); },
+                             "cells the sensor found blocked that the map did not have (N, 2)")
+      .def_property_readonly("perceived_world", [](const Navigator& n) { return World(n.perceived_world()); },
+                             "known obstacles + sensed boxes (a copy)")
+      .def_property_readonly("prior_grid", &Navigator::prior_grid, py::return_value_policy::copy,
+                             "the rasterised prior map (a copy)")
+      .def_property_readonly("cspace_grid", &Navigator::cspace_grid, py::return_value_policy::copy,
+                             "the perceived c-space grid (a copy)")
+      .def_property_readonly("last_scan", &Navigator::last_scan, py::return_value_policy::copy)
+      .def("metrics", &Navigator::metrics, "The run's figures (compute_metrics), re-plans included.");
+}
+
 }  // namespace chairnav_py

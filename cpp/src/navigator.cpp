@@ -446,6 +446,9 @@ struct Navigator::Impl {
         const Vec2 dir = wp - from;
         next = dir.squaredNorm() > 0.0 && (p - wp).dot(dir) >= 0.0;
       }
+      if (!next && params.switch_on_line_of_sight && dstar) {
+        next = line_of_sight(dstar->grid(), p, waypoints[wp_index + 1]);
+      }
       if (!next) break;
       ++wp_index;
     }

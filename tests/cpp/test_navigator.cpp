@@ -65,6 +65,7 @@ NavigatorParams nav_params(double max_time = 60.0) {
   NavigatorParams p;
   p.max_time = max_time;
   p.waypoint_radius = 0.5;
+  p.goal_tolerance = 0.3;
   return p;
 }
 

@@ -49,8 +49,15 @@ struct NavigatorParams {
   double dt{0.1};                   ///< control period Delta T, Eq. (8) [s]
   UnicycleLimits limits{};          ///< the chair's limits, applied to every command
   Integration integration{Integration::ExactArc};  ///< how the chair's motion is integrated
-  double goal_tolerance{0.3};       ///< reached when the reference point is this close [m]
+  /// Reached when the reference point is this close to the goal [m]: half a cell of the
+  /// paper's grid, about half the chair's length.
+  double goal_tolerance{0.5};
   double waypoint_radius{0.5};      ///< switch to the next way-point within this distance [m]
+  /// Also switch as soon as the c-space grid shows a straight line from the chair's position to
+  /// the next way-point (besides within waypoint_radius, or once the chair has passed the current
+  /// one). A rectangular chair cannot always reach a way-point beside a wall (its front overhangs
+  /// the axle), so waiting to come within the radius can stall it there.
+  bool switch_on_line_of_sight{true};
   double max_time{300.0};           ///< a run ends with timeout after this long [s]
   bool use_global_planner{true};    ///< false: no D* Lite; the goal is the only way-point
   double inflation_radius{-1.0};    ///< c-space inflation [m]; negative: automatic (see above)

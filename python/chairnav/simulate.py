@@ -1,0 +1,275 @@
+"""One closed-loop navigation of a scenario: :func:`simulate` and the :class:`Run` it returns.
+
+The loop itself is the C++ :class:`chairnav.Navigator` (D* Lite on the perceived c-space grid,
+a local planner between way-points, the range sensor against the true world); this module turns a
+scenario into its arguments and its records into numpy arrays.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from typing import Any, Dict, List, Mapping, Optional, Tuple
+
+import numpy as np
+
+from . import _core as cn
+
+__all__ = ["Run", "simulate", "PLANNERS", "planner_params"]
+
+#: Local planner name -> name of its params class in the extension module.
+PLANNERS = {"pso": "PsoParams", "potential-field": "PotentialFieldParams", "dwa": "DwaParams"}
+
+#: Keyword overrides of :func:`simulate` besides the NavigatorParams fields.
+_SPECIAL = {"goal", "start", "dt", "limits", "sensor", "navigator", "planner_params"}
+
+
+@dataclasses.dataclass
+class Run:
+    """The record of one navigation. Arrays have one entry per control step plus the final
+    state (whose compute times are NaN and whose command repeats the last one)."""
+
+    status: str  #: "reached" | "collision" | "no_path" | "timeout"
+    t: np.ndarray  #: [s]
+    x: np.ndarray  #: [m]
+    y: np.ndarray  #: [m]
+    theta: np.ndarray  #: [rad]
+    v: np.ndarray  #: command applied from t on [m/s]
+    w: np.ndarray  #: [rad/s]
+    clearance: np.ndarray  #: footprint distance to the true world [m]
+    waypoint_x: np.ndarray  #: way-point steered to [m]
+    waypoint_y: np.ndarray  #: [m]
+    waypoint_index: np.ndarray  #: its index in the way-point list then current
+    compute_time: np.ndarray  #: local + global planner time per step [s]
+    local_compute_time: np.ndarray  #: [s]
+    global_compute_time: np.ndarray  #: map update, D* Lite and re-plans [s]
+    replans: List[Dict[str, Any]]  #: t [s], path (K, 2) cells, waypoints (M, 2) [m], cost, expanded, ...
+    initial_path: np.ndarray  #: D* Lite path on the prior map (K, 2) cells; empty without D*
+    initial_waypoints: np.ndarray  #: (M, 2) [m]
+    metrics: Dict[str, float]  #: path_length, duration, w_min, w_max, w_std, sum_abs_dw, ...
+    planner: str  #: local planner name
+    scenario: str  #: scenario name
+    seed: int
+    use_global_planner: bool
+    goal: Tuple[float, float]  #: [m]
+    sensed_cells: np.ndarray  #: cells the sensor found blocked that the map lacked (N, 2)
+    perceived_world: Any  #: cn.World: known obstacles + sensed boxes at the end
+    inflation_radius: float  #: c-space inflation used [m]
+    wall_time: float  #: wall-clock time of the run [s]
+
+    @property
+    def reached(self) -> bool:
+        return self.status == "reached"
+
+    @property
+    def realtime_factor(self) -> float:
+        """Simulated seconds per wall-clock second."""
+        return self.metrics["duration"] / self.wall_time if self.wall_time > 0 else math.inf
+
+    def __repr__(self) -> str:
+        return (
+            f"Run(scenario={self.scenario!r}, planner={self.planner!r}, status={self.status!r}, "
+            f"duration={self.metrics['duration']:.1f} s, path_length={self.metrics['path_length']:.2f} m, "
+            f"replans={len(self.replans)})"
+        )
+
+
+def _coerce(current: Any, value: Any, what: str) -> Any:
+    """`value` in the type of a params field whose current value is `current`."""
+    if hasattr(type(current), "__members__") and isinstance(value, str):  # a pybind11 enum
+        members = type(current).__members__
+        key = value.upper().replace("-", "_")
+        if key not in members:
+            raise ValueError(f"{what}: unknown value {value!r} (expected one of {', '.join(members)})")
+        return members[key]
+    if isinstance(current, cn.UnicycleLimits) and isinstance(value, Mapping):
+        return cn.UnicycleLimits(**value)
+    if isinstance(current, cn.Pose2) and not isinstance(value, cn.Pose2):
+        return cn.Pose2(*value)
+    if isinstance(current, bool):
+        if not isinstance(value, (bool, np.bool_)):
+            raise ValueError(f"{what}: expected true or false, got {value!r}")
+        return bool(value)
+    if isinstance(current, int) and not isinstance(current, bool):
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+    return value
+
+
+def _fill(obj: Any, fields: Mapping[str, Any], what: str) -> Any:
+    for key, value in fields.items():
+        if key.startswith("_") or not hasattr(obj, key):
+            names = sorted(n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n)))
+            raise ValueError(f"{what}: unknown field {key!r} (fields: {', '.join(names)})")
+        try:
+            setattr(obj, key, _coerce(getattr(obj, key), value, f"{what}.{key}"))
+        except TypeError as e:
+            raise ValueError(f"{what}.{key}: {e}") from None
+    if hasattr(obj, "validate"):
+        obj.validate()
+    return obj
+
+
+def planner_params(planner: str, fields: Any = None, dt: float = 0.1, limits: Any = None) -> Optional[Any]:
+    """The params object of a local planner: its defaults, `fields` (a dict of field values, or a
+    params object used as it is) and the chair's control period `dt` [s] and `limits`.
+
+    A dt or limits in `fields` that disagrees with `dt` / `limits` is an error: the loop and its
+    planner must share one control period and one set of limits.
+    """
+    if planner not in PLANNERS:
+        raise ValueError(f"unknown planner {planner!r} (expected {', '.join(map(repr, PLANNERS))})")
+    cls = getattr(cn, PLANNERS[planner], None)
+    if cls is None:
+        if fields:
+            raise ValueError(f"cannot set the fields of {planner!r}: chairnav has no {PLANNERS[planner]}")
+        return None  # the Navigator then uses the planner's defaults with dt and limits
+    limits = limits if limits is not None else cn.UnicycleLimits()
+    if fields is not None and not isinstance(fields, Mapping):
+        if not isinstance(fields, cls):
+            raise ValueError(f"params for {planner!r} must be a dict or a {cls.__name__}, got {type(fields).__name__}")
+        p = fields
+    else:
+        fields = dict(fields or {})
+        p = cls()
+        if "dt" in fields and not math.isclose(float(fields["dt"]), dt, rel_tol=0, abs_tol=1e-12):
+            raise ValueError(f"planner {planner!r} dt {fields['dt']} differs from the scenario's dt {dt}")
+        fields.pop("dt", None)
+        fields.pop("limits", None)
+        _fill(p, fields, f"planners.{planner}")
+    p.dt = float(dt)
+    p.limits = limits
+    return p
+
+
+def _goal_point(scn: Any, goal: Any) -> Tuple[float, float]:
+    if isinstance(goal, str):
+        places = getattr(scn, "places", {}) or {}
+        if goal not in places:
+            raise ValueError(f"unknown place {goal!r} (places: {', '.join(sorted(places)) or 'none defined'})")
+        goal = places[goal]
+    gx, gy = (float(v) for v in goal)
+    return gx, gy
+
+
+def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) -> Run:
+    """Run one closed-loop navigation of a scenario.
+
+    Parameters
+    ----------
+    scn
+        A scenario (:func:`chairnav.load_scenario`), or any object with its attributes: ``name``,
+        ``world``, ``bounds``, ``resolution``, ``start``, ``goal``, ``places``, ``footprint``,
+        ``limits``, ``dt``, ``sensor`` (SensorParams fields), ``navigator`` (NavigatorParams
+        fields), ``planners`` (per planner name, its params' fields) and ``use_global_planner``.
+    planner
+        ``"pso"``, ``"potential-field"`` or ``"dwa"``.
+    seed
+        Seeds the planner's random stream (PSO) and the sensor noise; same seed, same run.
+    **overrides
+        Any NavigatorParams field (``use_global_planner=False`` drives straight at the goal with
+        no D* Lite: the paper's pure potential field; ``max_time``, ``goal_tolerance``, ...), and
+        ``goal`` (a place name or (x, y) [m]), ``start`` (Pose2 or (x, y, theta)), ``dt`` [s],
+        ``limits`` (UnicycleLimits or a dict), ``sensor`` / ``navigator`` (dicts merged into the
+        scenario's), ``planner_params`` (a dict merged into the scenario's fields for this
+        planner, or a params object such as ``cn.PsoParams.paper()``).
+
+    Returns
+    -------
+    Run
+        Status, per-step arrays, plans and metrics.
+    """
+    nav_fields = {n for n in dir(cn.NavigatorParams()) if not n.startswith("_")} - {"validate"}
+    unknown = sorted(set(overrides) - nav_fields - _SPECIAL)
+    if unknown:
+        raise TypeError(
+            f"simulate() got an unexpected override {unknown[0]!r} (NavigatorParams fields, or "
+            f"{', '.join(sorted(_SPECIAL))})"
+        )
+    dt = float(overrides.get("dt", getattr(scn, "dt", 0.1)))
+    limits = overrides.get("limits", getattr(scn, "limits", None)) or cn.UnicycleLimits()
+    if isinstance(limits, Mapping):
+        limits = cn.UnicycleLimits(**limits)
+    goal = _goal_point(scn, overrides.get("goal", scn.goal))
+    start = overrides.get("start", scn.start)
+    if not isinstance(start, cn.Pose2):
+        start = cn.Pose2(*start)
+
+    nav_spec = dict(getattr(scn, "navigator", {}) or {})
+    nav_spec.update(overrides.get("navigator", {}) or {})
+    if "use_global_planner" in nav_spec and hasattr(scn, "use_global_planner"):
+        nav_spec.pop("use_global_planner")
+    nav_spec.update({k: v for k, v in overrides.items() if k in nav_fields and k not in ("dt", "limits")})
+    use_global = bool(nav_spec.pop("use_global_planner", getattr(scn, "use_global_planner", True)))
+    nav_spec.pop("dt", None)
+    nav_spec.pop("limits", None)
+    nav_params = _fill(cn.NavigatorParams(), nav_spec, "navigator")
+    nav_params.dt = dt
+    nav_params.limits = limits
+    nav_params.use_global_planner = use_global
+    nav_params.validate()
+
+    sensor_spec = dict(getattr(scn, "sensor", {}) or {})
+    sensor_spec.update(overrides.get("sensor", {}) or {})
+    sensor = _fill(cn.SensorParams(), sensor_spec, "sensor")
+
+    planners = getattr(scn, "planners", {}) or {}
+    fields = planners.get(planner)
+    extra = overrides.get("planner_params")
+    if extra is not None and not isinstance(extra, Mapping):
+        fields = extra
+    elif extra is not None:
+        if fields is not None and not isinstance(fields, Mapping):
+            raise ValueError("planner_params must be a params object when the scenario's is one")
+        fields = {**(fields or {}), **extra}
+    params = planner_params(planner, fields, dt=dt, limits=limits)
+
+    nav = cn.Navigator(
+        scn.world,
+        scn.bounds,
+        scn.resolution,
+        scn.footprint,
+        start,
+        goal,
+        planner=planner,
+        planner_params=params,
+        sensor=sensor,
+        params=nav_params,
+        seed=int(seed),
+    )
+    t0 = time.perf_counter()
+    status = nav.run()
+    wall = time.perf_counter() - t0
+
+    s = nav.samples()
+    init = nav.initial_plan
+    return Run(
+        status=status,
+        t=s["t"],
+        x=s["x"],
+        y=s["y"],
+        theta=s["theta"],
+        v=s["v"],
+        w=s["w"],
+        clearance=s["clearance"],
+        waypoint_x=s["waypoint_x"],
+        waypoint_y=s["waypoint_y"],
+        waypoint_index=s["waypoint_index"],
+        compute_time=s["compute_time"],
+        local_compute_time=s["local_compute_time"],
+        global_compute_time=s["global_compute_time"],
+        replans=list(nav.replans),
+        initial_path=init["path"],
+        initial_waypoints=init["waypoints"],
+        metrics=nav.metrics().as_dict(),
+        planner=planner,
+        scenario=str(getattr(scn, "name", "scenario")),
+        seed=int(seed),
+        use_global_planner=use_global,
+        goal=goal,
+        sensed_cells=nav.sensed_cells,
+        perceived_world=nav.perceived_world,
+        inflation_radius=nav.inflation_radius,
+        wall_time=wall,
+    )

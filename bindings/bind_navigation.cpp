@@ -1,4 +1,5 @@
 // Bindings for the range sensor, the trajectory metrics and the closed-loop navigator.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -145,6 +146,8 @@ py::dict samples_dict(const std::vector<NavSample>& s) {
   std::vector<double> t(n), x(n), y(n), th(n), v(n), w(n), wx(n), wy(n), cl(n), lt(n), gt(n), ct(n);
   py::array_t<std::int64_t> wi(static_cast<py::ssize_t>(n));
   auto* wip = wi.mutable_data();
+  py::array_t<bool> stop(static_cast<py::ssize_t>(n));
+  auto* stopp = stop.mutable_data();
   for (std::size_t k = 0; k < n; ++k) {
     t[k] = s[k].t;
     x[k] = s[k].pose.x;
@@ -155,6 +158,7 @@ py::dict samples_dict(const std::vector<NavSample>& s) {
     wx[k] = s[k].waypoint.x();
     wy[k] = s[k].waypoint.y();
     wip[k] = s[k].waypoint_index;
+    stopp[k] = s[k].safety_stop;
     cl[k] = s[k].clearance;
     lt[k] = s[k].local_time;
     gt[k] = s[k].global_time;
@@ -174,6 +178,7 @@ py::dict samples_dict(const std::vector<NavSample>& s) {
   d["local_compute_time"] = to_array(lt);
   d["global_compute_time"] = to_array(gt);
   d["compute_time"] = to_array(ct);
+  d["safety_stop"] = stop;
   return d;
 }
 
@@ -182,11 +187,31 @@ struct has_seed : std::false_type {};
 template <typename P>
 struct has_seed<P, std::void_t<decltype(std::declval<P&>().seed)>> : std::true_type {};
 
-bool same_limits(const UnicycleLimits& a, const UnicycleLimits& b) {
-  return a.max_linear_velocity == b.max_linear_velocity &&
-         a.max_angular_velocity == b.max_angular_velocity &&
-         a.max_linear_acceleration == b.max_linear_acceleration &&
-         a.max_angular_acceleration == b.max_angular_acceleration;
+// The limits a planner plans with: the chair's velocity limits, and acceleration limits no
+// looser than the chair's (a planner may assume tighter ones: DWA needs finite accelerations
+// for its window even when the chair's are off).
+UnicycleLimits planner_limits(const UnicycleLimits& chair, const UnicycleLimits& planner_default) {
+  UnicycleLimits l = chair;
+  l.max_linear_acceleration =
+      std::min(planner_default.max_linear_acceleration, chair.max_linear_acceleration);
+  l.max_angular_acceleration =
+      std::min(planner_default.max_angular_acceleration, chair.max_angular_acceleration);
+  return l;
+}
+
+// Throws unless every limit of the planner is within the chair's.
+void check_limits(const UnicycleLimits& p, const UnicycleLimits& chair) {
+  const std::pair<const char*, std::pair<double, double>> fields[] = {
+      {"max_linear_velocity", {p.max_linear_velocity, chair.max_linear_velocity}},
+      {"max_angular_velocity", {p.max_angular_velocity, chair.max_angular_velocity}},
+      {"max_linear_acceleration", {p.max_linear_acceleration, chair.max_linear_acceleration}},
+      {"max_angular_acceleration", {p.max_angular_acceleration, chair.max_angular_acceleration}}};
+  for (const auto& [name, v] : fields) {
+    if (v.first > v.second) {
+      throw InvalidArgument(std::string("planner limits exceed the navigator's: ") + name + " " +
+                            detail::fmt(v.first) + " > " + detail::fmt(v.second));
+    }
+  }
 }
 
 // The planner's params, checked against the navigator's dt and limits (None: the defaults with
@@ -197,7 +222,7 @@ Params planner_params(const py::object& obj, const char* type, const std::string
   Params p;
   if (obj.is_none()) {
     p.dt = nav.dt;
-    p.limits = nav.limits;
+    p.limits = planner_limits(nav.limits, p.limits);
   } else {
     if (!py::detail::get_type_info(typeid(Params))) {
       throw InvalidArgument(std::string(type) + " is not bound in this module");
@@ -211,10 +236,7 @@ Params planner_params(const py::object& obj, const char* type, const std::string
       throw InvalidArgument("planner dt " + detail::fmt(p.dt) + " differs from the navigator's dt " +
                             detail::fmt(nav.dt) + ": set both to the same control period");
     }
-    if (!same_limits(p.limits, nav.limits)) {
-      throw InvalidArgument("planner limits differ from the navigator's limits: set both to the "
-                            "chair's UnicycleLimits");
-    }
+    check_limits(p.limits, nav.limits);
   }
   if constexpr (has_seed<Params>::value) {
     if (seed) p.seed = *seed;
@@ -408,7 +430,7 @@ or its centre lies within inflation_radius of one (exact distances); the automat
       .def(py::init([](double dt, const UnicycleLimits& limits, Integration integration,
                        double goal_tolerance, double waypoint_radius, double max_time,
                        bool use_global_planner, double inflation_radius, double inflation_margin,
-                       bool line_of_sight, bool switch_on_line_of_sight) {
+                       bool line_of_sight, bool switch_on_line_of_sight, bool safety_stop) {
              NavigatorParams p;
              p.dt = dt;
              p.limits = limits;
@@ -421,6 +443,7 @@ or its centre lies within inflation_radius of one (exact distances); the automat
              p.inflation_margin = inflation_margin;
              p.line_of_sight = line_of_sight;
              p.switch_on_line_of_sight = switch_on_line_of_sight;
+             p.safety_stop = safety_stop;
              p.validate();
              return p;
            }),
@@ -432,11 +455,14 @@ or its centre lies within inflation_radius of one (exact distances); the automat
            py::arg("inflation_margin") = nd.inflation_margin,
            py::arg("line_of_sight") = nd.line_of_sight,
            py::arg("switch_on_line_of_sight") = nd.switch_on_line_of_sight,
+           py::arg("safety_stop") = nd.safety_stop,
            "dt: control period [s]; limits: the chair's UnicycleLimits; integration of the motion; "
            "goal_tolerance [m]; waypoint_radius: switch within this distance [m]; max_time [s]; "
            "use_global_planner (False: the goal is the only way-point); inflation_radius [m] "
            "(negative: automatic); inflation_margin [m]; line_of_sight way-point shortcuts; "
-           "switch_on_line_of_sight: switch way-points once the next one is in straight view.")
+           "switch_on_line_of_sight: switch way-points once the next one is in straight view; "
+           "safety_stop: replace a command that would touch a perceived obstacle by a turn on "
+           "the spot or a stop.")
       .def_readwrite("dt", &NavigatorParams::dt, "[s]")
       .def_readwrite("limits", &NavigatorParams::limits)
       .def_readwrite("integration", &NavigatorParams::integration)
@@ -448,6 +474,7 @@ or its centre lies within inflation_radius of one (exact distances); the automat
       .def_readwrite("inflation_margin", &NavigatorParams::inflation_margin, "[m]")
       .def_readwrite("line_of_sight", &NavigatorParams::line_of_sight)
       .def_readwrite("switch_on_line_of_sight", &NavigatorParams::switch_on_line_of_sight)
+      .def_readwrite("safety_stop", &NavigatorParams::safety_stop)
       .def("validate", &NavigatorParams::validate, "Raise ValueError naming the first bad field.");
 
   py::class_<Navigator>(m, "Navigator", R"doc(
@@ -477,8 +504,9 @@ and re-plan when the path is blocked. The local planner and D* Lite see only the
 world: the true World (known + unknown obstacles; copied); bounds ((xmin, xmax), (ymin, ymax)) [m]
 and resolution [m/cell] of the planning grid; footprint: the chair; start: Pose2 or (x, y, theta);
 goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" with its params object (PsoParams,
-PotentialFieldParams, DwaParams; None: defaults with the navigator's dt and limits; otherwise its
-dt and limits must equal the navigator's); sensor: SensorParams; params: NavigatorParams; seed
+PotentialFieldParams, DwaParams; None: its defaults with the navigator's dt and velocity limits,
+acceleration limits no looser than the navigator's; otherwise its dt must equal the navigator's
+and its limits must not exceed them); sensor: SensorParams; params: NavigatorParams; seed
 (optional) replaces the planner's and the sensor's seeds. Raises ValueError for a start or goal
 outside the bounds or inside an obstacle.)doc")
       .def("step", [](Navigator& n) {
@@ -507,7 +535,8 @@ outside the bounds or inside an obstacle.)doc")
 The records as numpy arrays, one entry per control step plus the final state: t [s], x, y [m],
 theta [rad], v [m/s], w [rad/s] (the command applied from t on), waypoint_x, waypoint_y [m],
 waypoint_index, clearance to the true world [m], local_compute_time, global_compute_time and their
-sum compute_time [s] (NaN for the final state).)doc")
+sum compute_time [s] (NaN for the final state), safety_stop (bool: the command was replaced by the
+safety stop).)doc")
       .def_property_readonly("initial_plan", [](const Navigator& n) { return plan_dict(n.initial_plan()); },
                              "The plan on the prior map: dict t, path (K, 2) cells, waypoints (M, 2) [m], "
                              "cost [cells], expanded, compute_time [s], new_cells.")

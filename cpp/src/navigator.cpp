@@ -487,8 +487,18 @@ struct Navigator::Impl {
     const auto t0 = Clock::now();
     const Command desired = planner->compute(state, waypoints[wp_index], perceived);
     const double local = seconds_since(t0);
-    const Command cmd = unicycle.limit(desired, last_command, params.dt);
+    Command cmd = unicycle.limit(desired, last_command, params.dt);
+    bool stopped = false;
+    if (params.safety_stop && !perceived.collides(footprint, pose) &&
+        perceived.collides(footprint, unicycle.step(pose, cmd, params.dt, params.integration))) {
+      stopped = true;
+      const Command turn{0.0, cmd.w};
+      const bool turn_hits =
+          perceived.collides(footprint, unicycle.step(pose, turn, params.dt, params.integration));
+      cmd = turn_hits ? Command{0.0, 0.0} : turn;
+    }
     NavSample s = sample_now(cmd);
+    s.safety_stop = stopped;
     s.local_time = local;
     s.global_time = pending_global;
     pending_global = 0.0;

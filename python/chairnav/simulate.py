@@ -44,10 +44,13 @@ class Run:
     compute_time: np.ndarray  #: local + global planner time per step [s]
     local_compute_time: np.ndarray  #: [s]
     global_compute_time: np.ndarray  #: map update, D* Lite and re-plans [s]
+    safety_stop: np.ndarray  #: bool: the planner's command was replaced by the safety stop
     replans: List[Dict[str, Any]]  #: t [s], path (K, 2) cells, waypoints (M, 2) [m], cost, expanded, ...
     initial_path: np.ndarray  #: D* Lite path on the prior map (K, 2) cells; empty without D*
     initial_waypoints: np.ndarray  #: (M, 2) [m]
-    metrics: Dict[str, float]  #: path_length, duration, w_min, w_max, w_std, sum_abs_dw, ...
+    #: path_length, duration, w_min, w_max, w_std, sum_abs_dw, acceleration and jerk, min_clearance,
+    #: replans, compute_time_mean / _max (see cn.compute_metrics), and safety_stops (count)
+    metrics: Dict[str, float]
     planner: str  #: local planner name
     scenario: str  #: scenario name
     seed: int
@@ -111,35 +114,73 @@ def _fill(obj: Any, fields: Mapping[str, Any], what: str) -> Any:
     return obj
 
 
-def planner_params(planner: str, fields: Any = None, dt: float = 0.1, limits: Any = None) -> Optional[Any]:
-    """The params object of a local planner: its defaults, `fields` (a dict of field values, or a
-    params object used as it is) and the chair's control period `dt` [s] and `limits`.
+def _clone(obj: Any) -> Any:
+    """A copy of a bound params object, field by field (the caller's object stays untouched)."""
+    out = type(obj)()
+    for name in dir(obj):
+        if name.startswith("_"):
+            continue
+        value = getattr(obj, name)
+        if callable(value):
+            continue
+        try:
+            setattr(out, name, value)
+        except AttributeError:  # a read-only property
+            pass
+    return out
 
-    A dt or limits in `fields` that disagrees with `dt` / `limits` is an error: the loop and its
-    planner must share one control period and one set of limits.
+
+def _planner_limits(chair: Any, planner_limits: Any) -> Any:
+    """The chair's velocity limits with acceleration limits no looser than the chair's: a planner
+    may assume tighter accelerations (DWA needs finite ones for its window)."""
+    return cn.UnicycleLimits(
+        max_linear_velocity=chair.max_linear_velocity,
+        max_angular_velocity=chair.max_angular_velocity,
+        max_linear_acceleration=min(planner_limits.max_linear_acceleration, chair.max_linear_acceleration),
+        max_angular_acceleration=min(planner_limits.max_angular_acceleration, chair.max_angular_acceleration),
+    )
+
+
+def planner_params(planner: str, fields: Any = None, dt: float = 0.1, limits: Any = None) -> Optional[Any]:
+    """The params object of a local planner: its defaults, then `fields` (a dict of field values;
+    or a params object, used as it is), then the chair's control period `dt` [s] and velocity
+    `limits` (the planner's own acceleration limits are kept where they are tighter).
+
+    A dt in `fields` that disagrees with `dt` is an error: the loop and its planner share one
+    control period. Returns None when the extension has no params class for the planner (the
+    Navigator then uses the planner's defaults the same way).
     """
     if planner not in PLANNERS:
         raise ValueError(f"unknown planner {planner!r} (expected {', '.join(map(repr, PLANNERS))})")
     cls = getattr(cn, PLANNERS[planner], None)
+    limits = limits if limits is not None else cn.UnicycleLimits()
     if cls is None:
         if fields:
             raise ValueError(f"cannot set the fields of {planner!r}: chairnav has no {PLANNERS[planner]}")
-        return None  # the Navigator then uses the planner's defaults with dt and limits
-    limits = limits if limits is not None else cn.UnicycleLimits()
+        return None
     if fields is not None and not isinstance(fields, Mapping):
         if not isinstance(fields, cls):
-            raise ValueError(f"params for {planner!r} must be a dict or a {cls.__name__}, got {type(fields).__name__}")
-        p = fields
-    else:
-        fields = dict(fields or {})
-        p = cls()
-        if "dt" in fields and not math.isclose(float(fields["dt"]), dt, rel_tol=0, abs_tol=1e-12):
-            raise ValueError(f"planner {planner!r} dt {fields['dt']} differs from the scenario's dt {dt}")
-        fields.pop("dt", None)
-        fields.pop("limits", None)
-        _fill(p, fields, f"planners.{planner}")
+            raise ValueError(
+                f"params for {planner!r} must be a dict or a {cls.__name__}, got {type(fields).__name__}"
+            )
+        p = _clone(fields)
+        if not math.isclose(p.dt, dt, rel_tol=0, abs_tol=1e-12):
+            raise ValueError(f"planner {planner!r} dt {p.dt} differs from the scenario's dt {dt}")
+        p.dt = float(dt)  # exactly, so that the Navigator's equality check holds
+        p.limits = _planner_limits(limits, p.limits)
+        return p
+    fields = dict(fields or {})
+    p = cls()
+    if "dt" in fields and not math.isclose(float(fields["dt"]), dt, rel_tol=0, abs_tol=1e-12):
+        raise ValueError(f"planners.{planner}.dt {fields['dt']} differs from the scenario's dt {dt}")
+    fields.pop("dt", None)
+    own = fields.pop("limits", None)
+    _fill(p, fields, f"planners.{planner}")
+    if own is not None:
+        p.limits = own if isinstance(own, cn.UnicycleLimits) else cn.UnicycleLimits(**own)
     p.dt = float(dt)
-    p.limits = limits
+    p.limits = _planner_limits(limits, p.limits)
+    p.validate()
     return p
 
 
@@ -259,10 +300,11 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
         compute_time=s["compute_time"],
         local_compute_time=s["local_compute_time"],
         global_compute_time=s["global_compute_time"],
+        safety_stop=s["safety_stop"],
         replans=list(nav.replans),
         initial_path=init["path"],
         initial_waypoints=init["waypoints"],
-        metrics=nav.metrics().as_dict(),
+        metrics={**nav.metrics().as_dict(), "safety_stops": int(np.count_nonzero(s["safety_stop"]))},
         planner=planner,
         scenario=str(getattr(scn, "name", "scenario")),
         seed=int(seed),

@@ -63,6 +63,14 @@ struct NavigatorParams {
   double inflation_radius{-1.0};    ///< c-space inflation [m]; negative: automatic (see above)
   double inflation_margin{0.02};    ///< added to the half width by the automatic radius [m]
   bool line_of_sight{true};         ///< way-points skip turning points in line of sight
+  /// The chair's bumper: a command whose next step would bring the footprint into contact with
+  /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
+  /// standing still when that touches too. The stop ignores the acceleration limits, as an
+  /// emergency stop does. It is not applied while the chair already touches a perceived
+  /// obstacle (a coarse sensed cell can overlap a chair that is clear of the real obstacle).
+  /// Without it a planner at constant speed, like the paper's potential field, runs into what it
+  /// cannot steer around; with it, it is held (and a trapped run ends in timeout).
+  bool safety_stop{true};
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;
@@ -80,6 +88,7 @@ struct NavSample {
   double clearance{0.0};    ///< footprint distance to the true world at `pose` [m]
   double local_time{0.0};   ///< local planner's compute time for this command [s]
   double global_time{0.0};  ///< map update and D* Lite time spent in this step [s]
+  bool safety_stop{false};  ///< the planner's command was replaced by the safety stop
 };
 
 /// A global plan: the initial one, or a re-plan after the sensor blocked the path.

@@ -11,6 +11,7 @@ from . import _core
 from ._core import *  # noqa: F401,F403  (the C++ core is the package's API)
 from ._core import __version__
 from .scenario import Scenario, ScenarioError, list_scenarios, load_scenario, scenario_path
+from .simulate import Run, simulate
 
 __all__ = [name for name in dir(_core) if not name.startswith("_")] + [
     "__version__",
@@ -19,4 +20,6 @@ __all__ = [name for name in dir(_core) if not name.startswith("_")] + [
     "list_scenarios",
     "load_scenario",
     "scenario_path",
+    "Run",
+    "simulate",
 ]

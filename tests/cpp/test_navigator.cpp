@@ -6,6 +6,7 @@
 
 #include "chairnav/errors.hpp"
 #include "chairnav/navigator.hpp"
+#include "chairnav/waypoints.hpp"
 
 using namespace chairnav;
 constexpr double kPi = 3.14159265358979323846;
@@ -388,4 +389,104 @@ TEST(Navigator, CspaceBlocksCentresWithinTheRadiusOfObstacles) {
       EXPECT_EQ(cs.is_blocked({r, c}), expected) << "cell " << to_string({r, c}) << " d " << d;
     }
   }
+}
+
+namespace {
+// Drives straight ahead at full speed, whatever is there.
+class StraightPlanner : public LocalPlanner {
+ public:
+  Command compute(const PlannerState&, const Vec2&, const World&) override { return {0.8, 0.0}; }
+  std::string name() const override { return "straight"; }
+};
+}  // namespace
+
+TEST(Navigator, SafetyStopHoldsAPlannerThatWouldHitAKnownWall) {
+  World w;
+  w.add_box({0.0, 1.0}, {4.0, 0.4});  // known, across the way to the goal
+  for (bool stop : {true, false}) {
+    NavigatorParams p = nav_params(8.0);
+    p.use_global_planner = false;
+    p.safety_stop = stop;
+    Navigator nav = make(w, Pose2(0, -3, kPi / 2), {0, 4}, std::make_unique<StraightPlanner>(),
+                         sensor(), p);
+    const NavStatus status = nav.run();
+    if (stop) {
+      EXPECT_EQ(status, NavStatus::Timeout);
+      int stops = 0;
+      for (const NavSample& s : nav.samples()) {
+        EXPECT_GT(s.clearance, 0.0);
+        stops += s.safety_stop;
+        if (s.safety_stop) {
+          EXPECT_EQ(s.command.v, 0.0);
+        }
+      }
+      EXPECT_GT(stops, 30);
+      // Held within one step of the wall: 0.8 m/s * 0.1 s.
+      EXPECT_LT(nav.samples().back().clearance, 0.08 + 1e-9);
+    } else {
+      EXPECT_EQ(status, NavStatus::Collision);
+    }
+  }
+}
+
+TEST(Navigator, SwitchesToTheNextWaypointOnceItIsInView) {
+  // The way-points lead past a block's corner to a goal behind it. The chair (driving straight
+  // north, ignoring them) sees the goal before it comes near the corner: with line-of-sight
+  // switching it takes the goal as its way-point at once; without, only once it has passed the
+  // corner.
+  World w;
+  w.add_box({2.5, 0.0}, {3.0, 2.0});
+  for (bool los : {true, false}) {
+    NavigatorParams p = nav_params(8.0);
+    p.waypoint_radius = 0.25;
+    p.switch_on_line_of_sight = los;
+    Navigator nav = make(w, Pose2(0, -3, kPi / 2), {2.5, 3.0}, std::make_unique<StraightPlanner>(),
+                         sensor(), p);
+    const std::vector<Vec2> wps = nav.initial_plan().waypoints;
+    ASSERT_EQ(wps.size(), 2u);
+    nav.run();
+    const auto& s = nav.samples();
+    const auto it = std::find_if(s.begin(), s.end(), [](const NavSample& x) { return x.waypoint_index == 1; });
+    if (los) {
+      ASSERT_NE(it, s.end());
+      EXPECT_GT((it->pose.position() - wps[0]).norm(), 2 * p.waypoint_radius);
+      EXPECT_TRUE(line_of_sight(nav.cspace_grid(), it->pose.position(), wps[1]));
+      const NavSample& before = *(it - 1);
+      EXPECT_FALSE(line_of_sight(nav.cspace_grid(), before.pose.position(), wps[1]));
+    } else {
+      // Only once it has passed the corner way-point, within twice the radius.
+      ASSERT_NE(it, s.end());
+      EXPECT_LE((it->pose.position() - wps[0]).norm(), 2 * p.waypoint_radius);
+      EXPECT_GE((it->pose.position() - wps[0]).dot(wps[0] - Vec2(0, -3)), 0.0);
+    }
+  }
+}
+
+TEST(Navigator, SensedBoxesNeverOverlapTheChairWhereItStands) {
+  // On a 1 m grid a sensed cell is wider than the gap between the chair and an unknown post
+  // beside its way: the box covering that cell would overlap the chair, so a small box at the
+  // hit point stands in for it.
+  World w;
+  w.add_circle({0.45, 0.0}, 0.1, /*known=*/false);  // 5 cm beside the chair's side
+  NavigatorParams p = nav_params(10.0);
+  p.use_global_planner = false;
+  p.safety_stop = false;
+  SensorParams s = sensor(0.6);  // first sees the post from inside the post's cell
+  s.field_of_view = 2 * kPi;
+  Navigator nav(w, Aabb2{{-6.5, -6.5}, {6.5, 6.5}}, 1.0, Footprint::circle(0.3), Pose2(0, -4, kPi / 2),
+                {0, 4}, std::make_unique<StraightPlanner>(), s, p);
+  std::size_t seen = 0;
+  bool small = false;
+  while (nav.status() == NavStatus::Running) {
+    const World& pw = nav.perceived_world();
+    for (std::size_t i = seen; i < pw.size(); ++i) {
+      EXPECT_GT(pw.distance_to(static_cast<int>(i), nav.footprint(), nav.pose()).distance, 0.0);
+      small = small || pw.obstacle(static_cast<int>(i)).size.x() < 0.1;
+    }
+    seen = pw.size();
+    nav.step();
+  }
+  EXPECT_EQ(nav.status(), NavStatus::Reached);
+  EXPECT_GT(seen, 0u);
+  EXPECT_TRUE(small);
 }

@@ -1,2 +1,331 @@
-// Placeholder: filled by its issue.
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <new>
+#include <random>
+#include <vector>
+
+#include "chairnav/errors.hpp"
+#include "chairnav/pso.hpp"
+
+// Counts heap allocations so a test can check that minimize() allocates nothing.
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace chairnav;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double sphere(const double* x, int n, const double* centre) {
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) s += (x[i] - centre[i]) * (x[i] - centre[i]);
+  return s;
+}
+
+// Rosenbrock's banana: minimum 0 at (1, 1).
+double rosenbrock(const double* x) {
+  return 100.0 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1.0 - x[0], 2);
+}
+
+template <class F>
+void expect_throws_with(F&& f, const std::string& message) {
+  try {
+    f();
+    FAIL() << "no exception, expected: " << message;
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
+}  // namespace
+
+TEST(ParticleSwarm, ConstrictionFactorMatchesClercKennedy) {
+  // chi = 2 / |2 - phi - sqrt(phi^2 - 4 phi)|; phi = 4.1 gives the classic 0.72984.
+  EXPECT_NEAR(ParticleSwarm::constriction_factor(4.1), 0.7298437881, 1e-9);
+  const double phi = 5.0;
+  EXPECT_NEAR(ParticleSwarm::constriction_factor(phi),
+              2.0 / std::abs(2.0 - phi - std::sqrt(phi * phi - 4 * phi)), 1e-15);
+  expect_throws_with([] { ParticleSwarm::constriction_factor(4.0); }, "phi must exceed 4, got 4");
+}
+
+TEST(ParticleSwarm, EveryVariantFindsTheSphereMinimumInRandomBoxes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  const PsoOptions variants[] = {PsoOptions::constriction(), PsoOptions::inertia_weight(),
+                                 PsoOptions::paper()};
+  for (const PsoOptions& base : variants) {
+    for (int trial = 0; trial < 20; ++trial) {
+      PsoOptions o = base;
+      o.particles = 40;
+      o.iterations = 60;
+      o.seed = static_cast<std::uint64_t>(trial);
+      ParticleSwarm swarm(3, o);
+      double centre[3], lower[3], upper[3];
+      for (int d = 0; d < 3; ++d) {
+        centre[d] = u(rng);
+        lower[d] = centre[d] - 1.0 - std::abs(u(rng));
+        upper[d] = centre[d] + 1.0 + std::abs(u(rng));
+      }
+      const PsoResult& r =
+          swarm.minimize([&](const double* x) { return sphere(x, 3, centre); }, lower, upper);
+      // The paper's undamped rule keeps oscillating (about as good as random search here, whose
+      // best of 2400 points lies ~0.03 from the centre); the damped rules converge.
+      const double tol = o.variant == PsoVariant::Paper ? 0.1 : 1e-5;
+      EXPECT_LT(r.fitness, tol) << to_string(o.variant) << " trial " << trial;
+      EXPECT_NEAR(r.fitness, sphere(swarm.best(), 3, centre), 1e-15);
+    }
+  }
+}
+
+TEST(ParticleSwarm, PaperRuleSpreadsWithoutClampsWhileConstrictionContracts) {
+  // The paper's Eq. (4) has no damping: the velocities grow until the clamps (6)-(7) hold the
+  // particles at the walls of the box, and the swarm never contracts; the constriction swarm
+  // contracts onto the minimum (its spread shrinks ~10x per 25 iterations here).
+  auto spread_ratio = [](const PsoOptions& base) {
+    PsoOptions o = base;
+    o.particles = 20;
+    o.iterations = 80;
+    ParticleSwarm swarm(1, o);
+    const double lower[1] = {-1e9}, upper[1] = {1e9};
+    std::vector<double> xs;
+    swarm.minimize(
+        [&](const double* x) {
+          xs.push_back(x[0]);
+          return (x[0] - 3.0) * (x[0] - 3.0);
+        },
+        lower, upper);
+    auto spread = [&](int iteration) {
+      double s = 0.0;
+      for (int i = 0; i < 20; ++i) s += std::abs(xs[iteration * 20 + i] - 3.0);
+      return s / 20;
+    };
+    return spread(79) / spread(5);
+  };
+  EXPECT_GT(spread_ratio(PsoOptions::paper()), 0.5);
+  EXPECT_LT(spread_ratio(PsoOptions::constriction()), 0.05);
+  EXPECT_LT(spread_ratio(PsoOptions::inertia_weight()), 0.05);
+}
+
+TEST(ParticleSwarm, ConstrictionSolvesRosenbrock) {
+  PsoOptions o;
+  o.particles = 50;
+  o.iterations = 300;
+  ParticleSwarm swarm(2, o);
+  const double lower[2] = {-2.0, -1.0}, upper[2] = {2.0, 3.0};
+  const PsoResult& r = swarm.minimize(rosenbrock, lower, upper);
+  EXPECT_LT(r.fitness, 1e-6);
+  EXPECT_NEAR(swarm.best()[0], 1.0, 1e-2);
+  EXPECT_NEAR(swarm.best()[1], 1.0, 2e-2);
+}
+
+TEST(ParticleSwarm, PositionsStayInTheBoxAndReachACornerOptimum) {
+  // The minimum of x + y over the box is its lower corner: the clamps (6)-(7) put particles
+  // exactly on the bound. Every evaluated point must lie inside the box, for every variant.
+  for (const PsoOptions& base :
+       {PsoOptions::paper(), PsoOptions::inertia_weight(), PsoOptions::constriction()}) {
+    ParticleSwarm swarm(2, base);
+    const double lower[2] = {0.0, -1.5}, upper[2] = {0.8, 1.5};
+    bool inside = true;
+    auto f = [&](const double* x) {
+      inside = inside && x[0] >= lower[0] && x[0] <= upper[0] && x[1] >= lower[1] &&
+               x[1] <= upper[1];
+      return x[0] + x[1];
+    };
+    const PsoResult& r = swarm.minimize(f, lower, upper);
+    EXPECT_TRUE(inside) << to_string(base.variant);
+    EXPECT_EQ(swarm.best()[0], 0.0) << to_string(base.variant);
+    EXPECT_EQ(swarm.best()[1], -1.5) << to_string(base.variant);
+    EXPECT_EQ(r.fitness, -1.5);
+  }
+}
+
+TEST(ParticleSwarm, RunsTheFixedBudgetAndStopsEarlyWhenConverged) {
+  PsoOptions o;
+  o.particles = 17;
+  o.iterations = 23;
+  ParticleSwarm swarm(2, o);
+  const double lower[2] = {-1, -1}, upper[2] = {1, 1};
+  int calls = 0;
+  const PsoResult& r = swarm.minimize(
+      [&](const double* x) {
+        ++calls;
+        return x[0] * x[0] + x[1] * x[1];
+      },
+      lower, upper);
+  EXPECT_EQ(r.iterations, 23);
+  EXPECT_EQ(r.evaluations, 17 * 23);
+  EXPECT_EQ(calls, 17 * 23);
+  EXPECT_FALSE(r.converged);
+
+  // A flat objective never improves: the early stop ends the run after `patience` iterations
+  // beyond the first.
+  o.early_stop_patience = 4;
+  ParticleSwarm flat(2, o);
+  const PsoResult& rf = flat.minimize([](const double*) { return 1.0; }, lower, upper);
+  EXPECT_TRUE(rf.converged);
+  EXPECT_EQ(rf.iterations, 5);
+  EXPECT_EQ(rf.evaluations, 5 * 17);
+}
+
+TEST(ParticleSwarm, SameSeedSameRunAndReseedRestartsTheStream) {
+  PsoOptions o;
+  o.particles = 10;
+  o.iterations = 5;
+  o.seed = 42;
+  const double lower[2] = {-3, -3}, upper[2] = {3, 3};
+  auto record = [&](ParticleSwarm& s, std::vector<double>& points) {
+    s.minimize(
+        [&](const double* x) {
+          points.push_back(x[0]);
+          points.push_back(x[1]);
+          return std::sin(3 * x[0]) + std::cos(2 * x[1]) + 0.1 * x[0] * x[0];
+        },
+        lower, upper);
+  };
+  ParticleSwarm a(2, o), b(2, o);
+  std::vector<double> pa, pb, pa2, pa3;
+  record(a, pa);
+  record(b, pb);
+  EXPECT_EQ(pa, pb);
+  record(a, pa2);  // the stream continues: a different run
+  EXPECT_NE(pa, pa2);
+  a.reseed(42);
+  record(a, pa3);
+  EXPECT_EQ(pa, pa3);
+  o.seed = 43;
+  ParticleSwarm c(2, o);
+  std::vector<double> pc;
+  record(c, pc);
+  EXPECT_NE(pa, pc);
+}
+
+TEST(ParticleSwarm, GuessesStartTheFirstParticlesClampedIntoTheBox) {
+  PsoOptions o;
+  o.particles = 5;
+  o.iterations = 1;
+  ParticleSwarm swarm(2, o);
+  const double lower[2] = {0, 0}, upper[2] = {1, 1};
+  const double guesses[4] = {0.25, 0.75, 5.0, -5.0};
+  std::vector<std::pair<double, double>> seen;
+  swarm.minimize(
+      [&](const double* x) {
+        seen.emplace_back(x[0], x[1]);
+        return 0.0;
+      },
+      lower, upper, guesses, 2);
+  ASSERT_EQ(seen.size(), 5u);
+  EXPECT_EQ(seen[0], std::make_pair(0.25, 0.75));
+  EXPECT_EQ(seen[1], std::make_pair(1.0, 0.0));
+}
+
+TEST(ParticleSwarm, InfiniteAndNanValuesNeverBeatFiniteOnes) {
+  PsoOptions o;
+  o.particles = 30;
+  o.iterations = 20;
+  ParticleSwarm swarm(2, o);
+  const double lower[2] = {-1, -1}, upper[2] = {1, 1};
+  // Feasible only for x0 > 0.5; NaN for x1 < -0.5; minimum at (0.5, -0.5) on the border.
+  auto f = [](const double* x) {
+    if (x[1] < -0.5) return std::numeric_limits<double>::quiet_NaN();
+    if (x[0] <= 0.5) return kInf;
+    return x[0] + x[1];
+  };
+  const PsoResult& r = swarm.minimize(f, lower, upper);
+  ASSERT_TRUE(std::isfinite(r.fitness));
+  EXPECT_GT(swarm.best()[0], 0.5);
+  EXPECT_GE(swarm.best()[1], -0.5);
+  EXPECT_LT(r.fitness, 0.05);
+
+  // Nothing feasible: infinite fitness, and the best is the first particle's start (a guess).
+  const double guess[2] = {0.1, 0.2};
+  const PsoResult& none =
+      swarm.minimize([](const double*) { return kInf; }, lower, upper, guess, 1);
+  EXPECT_TRUE(std::isinf(none.fitness));
+  EXPECT_EQ(swarm.best()[0], 0.1);
+  EXPECT_EQ(swarm.best()[1], 0.2);
+}
+
+TEST(ParticleSwarm, ZeroWidthDimensionIsHeldFixed) {
+  ParticleSwarm swarm(2, PsoOptions::paper());
+  const double lower[2] = {0.3, -1}, upper[2] = {0.3, 1};
+  bool fixed = true;
+  swarm.minimize(
+      [&](const double* x) {
+        fixed = fixed && x[0] == 0.3;
+        return (x[1] - 0.2) * (x[1] - 0.2);
+      },
+      lower, upper);
+  EXPECT_TRUE(fixed);
+  EXPECT_NEAR(swarm.best()[1], 0.2, 1e-2);
+}
+
+TEST(ParticleSwarm, EigenOverloadReturnsTheBestPosition) {
+  ParticleSwarm swarm(2);
+  const Eigen::VectorXd best = swarm.minimize(
+      [](const double* x) { return std::pow(x[0] - 0.5, 2) + std::pow(x[1] + 0.25, 2); },
+      Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, 1));
+  EXPECT_NEAR(best[0], 0.5, 1e-3);
+  EXPECT_NEAR(best[1], -0.25, 1e-3);
+  expect_throws_with(
+      [&] {
+        swarm.minimize([](const double*) { return 0.0; }, Eigen::VectorXd::Zero(3),
+                       Eigen::VectorXd::Ones(3));
+      },
+      "bounds must have 2 entries, got 3 and 3");
+}
+
+TEST(ParticleSwarm, MinimizeAllocatesNothing) {
+  ParticleSwarm swarm(2);
+  const double lower[2] = {-1, -1}, upper[2] = {1, 1};
+  const double guess[2] = {0.0, 0.0};
+  double shift = 0.1;
+  auto f = [&](const double* x) { return std::pow(x[0] - shift, 2) + x[1] * x[1]; };
+  swarm.minimize(f, lower, upper, guess, 1);
+  const long before = g_allocations.load();
+  for (int i = 0; i < 10; ++i) {
+    shift = 0.05 * i;
+    swarm.minimize(f, lower, upper, guess, 1);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(ParticleSwarm, BadOptionsAndBoundsNameTheValue) {
+  PsoOptions o;
+  o.particles = 0;
+  expect_throws_with([&] { ParticleSwarm(2, o); }, "particles must be positive, got 0");
+  o = PsoOptions{};
+  o.iterations = -3;
+  expect_throws_with([&] { ParticleSwarm(2, o); }, "iterations must be positive, got -3");
+  o = PsoOptions{};
+  o.cognitive = 1.0;
+  expect_throws_with([&] { ParticleSwarm(2, o); },
+                     "constriction needs cognitive + social > 4, got 3.05");
+  o = PsoOptions{};
+  o.social = std::nan("");
+  expect_throws_with([&] { ParticleSwarm(2, o); }, "social must be finite, got nan");
+  o = PsoOptions{};
+  o.max_velocity_fraction = 0.0;
+  expect_throws_with([&] { ParticleSwarm(2, o); }, "max_velocity_fraction must be positive, got 0");
+  expect_throws_with([&] { ParticleSwarm(0); }, "dimension must be positive, got 0");
+
+  ParticleSwarm swarm(2);
+  const double lower[2] = {0, 1}, upper[2] = {1, 0};
+  expect_throws_with([&] { swarm.minimize([](const double*) { return 0.0; }, lower, upper); },
+                     "lower bound 1 exceeds upper bound 0 in dimension 1");
+  const double nan_lower[2] = {std::nan(""), 0};
+  expect_throws_with([&] { swarm.minimize([](const double*) { return 0.0; }, nan_lower, upper); },
+                     "bounds of dimension 0 must be finite, got [nan, 1]");
+}

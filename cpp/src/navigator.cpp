@@ -73,6 +73,32 @@ double point_obstacle_distance(const Vec2& p, const Obstacle& o) {
   return best;
 }
 
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
+  const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
+}
+
+double segment_segment_distance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  if (segments_intersect(a, b, c, d)) return 0.0;
+  return std::min({point_segment_distance(a, c, d), point_segment_distance(b, c, d),
+                   point_segment_distance(c, a, b), point_segment_distance(d, a, b)});
+}
+
+// Exact distance from the segment a-b to an obstacle's shape [m]; 0 when they meet.
+double segment_obstacle_distance(const Vec2& a, const Vec2& b, const Obstacle& o) {
+  if (o.shape == Obstacle::Shape::Circle) {
+    return std::max(0.0, point_segment_distance(o.center, a, b) - o.radius);
+  }
+  if (o.contains(a) || o.contains(b)) return 0.0;
+  double best = kInf;
+  const std::size_t n = o.vertices.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    best = std::min(best, segment_segment_distance(a, b, o.vertices[i], o.vertices[(i + 1) % n]));
+  }
+  return best;
+}
+
 // Whether the segment a-b meets the closed axis-aligned box (slab test).
 bool segment_hits_box(const Vec2& a, const Vec2& b, const Aabb2& box) {
   double t0 = 0.0, t1 = 1.0;
@@ -126,6 +152,7 @@ struct Navigator::Impl {
   std::vector<PlanRecord> replans;
   std::size_t cells_since_plan{0};
   std::vector<std::uint8_t> mark;  // scratch per cell
+  std::vector<int> candidates;     // scratch for broadphase queries
 
   // --- state
   Pose2 pose;
@@ -434,6 +461,18 @@ struct Navigator::Impl {
   // ---------------------------------------------------------------------------------------------
   // Way-points and the loop
 
+  // Whether a lane of half-width `radius` along a-b is clear of the perceived obstacles. The grid
+  // line of sight alone says little for the chair on a coarse grid (on the paper's 1 m cells the
+  // c-space adds no margin), so a shortcut must also leave room for the chair's width.
+  bool lane_is_clear(const Vec2& a, const Vec2& b) {
+    const Aabb2 box = Aabb2{a.cwiseMin(b), a.cwiseMax(b)}.inflated(radius);
+    perceived.query_region(box, ObstacleFilter::All, candidates);
+    for (int i : candidates) {
+      if (segment_obstacle_distance(a, b, perceived.obstacle(i)) < radius) return false;
+    }
+    return true;
+  }
+
   void switch_waypoints() {
     const Vec2 p = pose.position();
     while (wp_index + 1 < static_cast<int>(waypoints.size())) {
@@ -447,7 +486,8 @@ struct Navigator::Impl {
         next = dir.squaredNorm() > 0.0 && (p - wp).dot(dir) >= 0.0;
       }
       if (!next && params.switch_on_line_of_sight && dstar) {
-        next = line_of_sight(dstar->grid(), p, waypoints[wp_index + 1]);
+        next = line_of_sight(dstar->grid(), p, waypoints[wp_index + 1]) &&
+               lane_is_clear(p, waypoints[wp_index + 1]);
       }
       if (!next) break;
       ++wp_index;

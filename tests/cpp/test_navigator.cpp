@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "chairnav/errors.hpp"
@@ -10,6 +11,7 @@
 
 using namespace chairnav;
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 namespace {
 
@@ -450,9 +452,21 @@ TEST(Navigator, SwitchesToTheNextWaypointOnceItIsInView) {
     if (los) {
       ASSERT_NE(it, s.end());
       EXPECT_GT((it->pose.position() - wps[0]).norm(), 2 * p.waypoint_radius);
+      // At the switch the straight lane to the goal is in sight and leaves room for the chair
+      // (distances sampled every centimetre); one step earlier it was not.
+      auto lane = [&](const Vec2& a) {
+        double d = kInf;
+        for (int k = 0; k <= 1000; ++k) {
+          const Vec2 q = a + (wps[1] - a) * (k / 1000.0);
+          d = std::min(d, w.clearance(Footprint::circle(1e-3), Pose2(q.x(), q.y(), 0)) + 1e-3);
+        }
+        return d;
+      };
+      const double r = nav.inflation_radius();
       EXPECT_TRUE(line_of_sight(nav.cspace_grid(), it->pose.position(), wps[1]));
-      const NavSample& before = *(it - 1);
-      EXPECT_FALSE(line_of_sight(nav.cspace_grid(), before.pose.position(), wps[1]));
+      EXPECT_GE(lane(it->pose.position()), r - 1e-3);
+      const Vec2 before = (it - 1)->pose.position();
+      EXPECT_TRUE(!line_of_sight(nav.cspace_grid(), before, wps[1]) || lane(before) < r + 1e-3);
     } else {
       // Only once it has passed the corner way-point, within twice the radius.
       ASSERT_NE(it, s.end());

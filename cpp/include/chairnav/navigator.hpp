@@ -53,10 +53,12 @@ struct NavigatorParams {
   /// paper's grid, about half the chair's length.
   double goal_tolerance{0.5};
   double waypoint_radius{0.5};      ///< switch to the next way-point within this distance [m]
-  /// Also switch as soon as the c-space grid shows a straight line from the chair's position to
-  /// the next way-point (besides within waypoint_radius, or once the chair has passed the current
-  /// one). A rectangular chair cannot always reach a way-point beside a wall (its front overhangs
-  /// the axle), so waiting to come within the radius can stall it there.
+  /// Also switch as soon as the next way-point is in straight view: the c-space grid shows a
+  /// line of sight from the chair's position and a lane of half-width inflation_radius along it
+  /// is clear of the perceived obstacles (besides switching within waypoint_radius, or once the
+  /// chair has passed the current way-point). A rectangular chair cannot always reach a
+  /// way-point beside a wall (its front overhangs the axle), so waiting to come within the
+  /// radius can stall it there.
   bool switch_on_line_of_sight{true};
   double max_time{300.0};           ///< a run ends with timeout after this long [s]
   bool use_global_planner{true};    ///< false: no D* Lite; the goal is the only way-point

@@ -45,7 +45,8 @@ class Run:
     local_compute_time: np.ndarray  #: [s]
     global_compute_time: np.ndarray  #: map update, D* Lite and re-plans [s]
     safety_stop: np.ndarray  #: bool: the planner's command was replaced by the safety stop
-    replans: List[Dict[str, Any]]  #: t [s], path (K, 2) cells, waypoints (M, 2) [m], cost, expanded, ...
+    #: every re-plan: t [s], path (K, 2) cells, waypoints (M, 2) [m], cost [cells], expanded, ...
+    replans: List[Dict[str, Any]]
     initial_path: np.ndarray  #: D* Lite path on the prior map (K, 2) cells; empty without D*
     initial_waypoints: np.ndarray  #: (M, 2) [m]
     #: path_length, duration, w_min, w_max, w_std, sum_abs_dw, acceleration and jerk, min_clearance,
@@ -73,7 +74,8 @@ class Run:
     def __repr__(self) -> str:
         return (
             f"Run(scenario={self.scenario!r}, planner={self.planner!r}, status={self.status!r}, "
-            f"duration={self.metrics['duration']:.1f} s, path_length={self.metrics['path_length']:.2f} m, "
+            f"duration={self.metrics['duration']:.1f} s, "
+            f"path_length={self.metrics['path_length']:.2f} m, "
             f"replans={len(self.replans)})"
         )
 
@@ -84,7 +86,8 @@ def _coerce(current: Any, value: Any, what: str) -> Any:
         members = type(current).__members__
         key = value.upper().replace("-", "_")
         if key not in members:
-            raise ValueError(f"{what}: unknown value {value!r} (expected one of {', '.join(members)})")
+            expected = ", ".join(members)
+            raise ValueError(f"{what}: unknown value {value!r} (expected one of {expected})")
         return members[key]
     if isinstance(current, cn.UnicycleLimits) and isinstance(value, Mapping):
         return cn.UnicycleLimits(**value)
@@ -103,7 +106,9 @@ def _coerce(current: Any, value: Any, what: str) -> Any:
 def _fill(obj: Any, fields: Mapping[str, Any], what: str) -> Any:
     for key, value in fields.items():
         if key.startswith("_") or not hasattr(obj, key):
-            names = sorted(n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n)))
+            names = sorted(
+                n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n))
+            )
             raise ValueError(f"{what}: unknown field {key!r} (fields: {', '.join(names)})")
         try:
             setattr(obj, key, _coerce(getattr(obj, key), value, f"{what}.{key}"))
@@ -136,12 +141,18 @@ def _planner_limits(chair: Any, planner_limits: Any) -> Any:
     return cn.UnicycleLimits(
         max_linear_velocity=chair.max_linear_velocity,
         max_angular_velocity=chair.max_angular_velocity,
-        max_linear_acceleration=min(planner_limits.max_linear_acceleration, chair.max_linear_acceleration),
-        max_angular_acceleration=min(planner_limits.max_angular_acceleration, chair.max_angular_acceleration),
+        max_linear_acceleration=min(
+            planner_limits.max_linear_acceleration, chair.max_linear_acceleration
+        ),
+        max_angular_acceleration=min(
+            planner_limits.max_angular_acceleration, chair.max_angular_acceleration
+        ),
     )
 
 
-def planner_params(planner: str, fields: Any = None, dt: float = 0.1, limits: Any = None) -> Optional[Any]:
+def planner_params(
+    planner: str, fields: Any = None, dt: float = 0.1, limits: Any = None
+) -> Optional[Any]:
     """The params object of a local planner: its defaults, then `fields` (a dict of field values;
     or a params object, used as it is), then the chair's control period `dt` [s] and velocity
     `limits` (the planner's own acceleration limits are kept where they are tighter).
@@ -156,12 +167,15 @@ def planner_params(planner: str, fields: Any = None, dt: float = 0.1, limits: An
     limits = limits if limits is not None else cn.UnicycleLimits()
     if cls is None:
         if fields:
-            raise ValueError(f"cannot set the fields of {planner!r}: chairnav has no {PLANNERS[planner]}")
+            raise ValueError(
+                f"cannot set the fields of {planner!r}: chairnav has no {PLANNERS[planner]}"
+            )
         return None
     if fields is not None and not isinstance(fields, Mapping):
         if not isinstance(fields, cls):
             raise ValueError(
-                f"params for {planner!r} must be a dict or a {cls.__name__}, got {type(fields).__name__}"
+                f"params for {planner!r} must be a dict or a {cls.__name__}, "
+                f"got {type(fields).__name__}"
             )
         p = _clone(fields)
         if not math.isclose(p.dt, dt, rel_tol=0, abs_tol=1e-12):
@@ -172,7 +186,9 @@ def planner_params(planner: str, fields: Any = None, dt: float = 0.1, limits: An
     fields = dict(fields or {})
     p = cls()
     if "dt" in fields and not math.isclose(float(fields["dt"]), dt, rel_tol=0, abs_tol=1e-12):
-        raise ValueError(f"planners.{planner}.dt {fields['dt']} differs from the scenario's dt {dt}")
+        raise ValueError(
+            f"planners.{planner}.dt {fields['dt']} differs from the scenario's dt {dt}"
+        )
     fields.pop("dt", None)
     own = fields.pop("limits", None)
     _fill(p, fields, f"planners.{planner}")
@@ -188,7 +204,8 @@ def _goal_point(scn: Any, goal: Any) -> Tuple[float, float]:
     if isinstance(goal, str):
         places = getattr(scn, "places", {}) or {}
         if goal not in places:
-            raise ValueError(f"unknown place {goal!r} (places: {', '.join(sorted(places)) or 'none defined'})")
+            known = ", ".join(sorted(places)) or "none defined"
+            raise ValueError(f"unknown place {goal!r} (places: {known})")
         goal = places[goal]
     gx, gy = (float(v) for v in goal)
     return gx, gy
@@ -241,10 +258,16 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
     nav_spec.update(overrides.get("navigator", {}) or {})
     if "use_global_planner" in nav_spec and hasattr(scn, "use_global_planner"):
         nav_spec.pop("use_global_planner")
-    nav_spec.update({k: v for k, v in overrides.items() if k in nav_fields and k not in ("dt", "limits")})
+    nav_spec.update(
+        {k: v for k, v in overrides.items() if k in nav_fields and k not in ("dt", "limits")}
+    )
     use_global = bool(nav_spec.pop("use_global_planner", getattr(scn, "use_global_planner", True)))
+    # The control period and the limits belong to the scenario (dt, chair.limits), not here.
+    if "dt" in nav_spec and not math.isclose(float(nav_spec["dt"]), dt, rel_tol=0, abs_tol=1e-12):
+        raise ValueError(f"navigator.dt {nav_spec['dt']} differs from the scenario's dt {dt}")
     nav_spec.pop("dt", None)
-    nav_spec.pop("limits", None)
+    if "limits" in nav_spec:
+        raise ValueError("navigator.limits: the chair's limits are the scenario's limits")
     nav_params = _fill(cn.NavigatorParams(), nav_spec, "navigator")
     nav_params.dt = dt
     nav_params.limits = limits
@@ -304,7 +327,10 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
         replans=list(nav.replans),
         initial_path=init["path"],
         initial_waypoints=init["waypoints"],
-        metrics={**nav.metrics().as_dict(), "safety_stops": int(np.count_nonzero(s["safety_stop"]))},
+        metrics={
+            **nav.metrics().as_dict(),
+            "safety_stops": int(np.count_nonzero(s["safety_stop"])),
+        },
         planner=planner,
         scenario=str(getattr(scn, "name", "scenario")),
         seed=int(seed),

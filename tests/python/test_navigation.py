@@ -54,7 +54,9 @@ def u_world():
 
 
 def truth_grid(world, resolution=0.25):
-    return cn.OccupancyGrid.from_world(world, bounds=BOUNDS, resolution=resolution, known_only=False)
+    return cn.OccupancyGrid.from_world(
+        world, bounds=BOUNDS, resolution=resolution, known_only=False
+    )
 
 
 # ----------------------------------------------------------------------------------------------
@@ -117,7 +119,9 @@ def test_metrics_of_a_circle_at_constant_command():
     assert m.linear_jerk_max == 0.0 and m.angular_jerk_max == 0.0 and m.sum_abs_dw == 0.0
     d = m.as_dict()
     assert d["replans"] == 2 and math.isinf(d["min_clearance"])
-    assert set(d) >= {"path_length", "w_std", "angular_jerk_rms", "compute_time_mean", "compute_time_max"}
+    assert set(d) >= {
+        "path_length", "w_std", "angular_jerk_rms", "compute_time_mean", "compute_time_max"
+    }
 
 
 def test_metrics_of_a_sinusoid():
@@ -149,7 +153,9 @@ def test_unknown_wall_is_sensed_replanned_around_and_the_goal_reached():
     world = wall_world()
     run = simulate(scenario(world), planner="pso", seed=0)
     truth = truth_grid(world).blocked
-    on_wall = lambda path: bool(len(path)) and bool(truth[path[:, 0], path[:, 1]].any())  # noqa: E731
+    def on_wall(path):
+        return bool(len(path)) and bool(truth[path[:, 0], path[:, 1]].any())
+
     # The prior map has no wall: the first plan goes straight through it.
     assert on_wall(run.initial_path)
     assert run.status == "reached"
@@ -258,6 +264,10 @@ def test_goal_override_by_place_name_and_unknown_overrides():
         simulate(scenario(cn.World()), goal="attic")
     with pytest.raises(ValueError, match="sensor: unknown field 'range'"):
         simulate(scenario(cn.World(), sensor={"range": 3.0}))
+    with pytest.raises(ValueError, match="navigator.dt 0.2 differs from the scenario's dt 0.1"):
+        simulate(scenario(cn.World(), navigator={"dt": 0.2}))
+    with pytest.raises(ValueError, match="navigator: unknown field 'speed'"):
+        simulate(scenario(cn.World(), navigator={"speed": 0.2}))
     with pytest.raises(ValueError, match="unknown planner 'rrt'"):
         simulate(scenario(cn.World()), planner="rrt")
 
@@ -296,6 +306,7 @@ def test_navigator_steps_one_at_a_time_and_runs_without_the_gil():
     np.testing.assert_array_equal(navs[0].samples()["x"], nav.samples()["x"])
     np.testing.assert_array_equal(navs[1].samples()["x"], nav.samples()["x"])
     with pytest.raises(ValueError, match="unknown planner \"astar\""):
-        cn.Navigator(cn.World(), BOUNDS, 0.25, cn.Footprint.circle(0.3), (0, 0, 0), (1, 1), planner="astar")
+        cn.Navigator(cn.World(), BOUNDS, 0.25, cn.Footprint.circle(0.3), (0, 0, 0), (1, 1),
+                     planner="astar")
     with pytest.raises(ValueError, match="bounds must be"):
         cn.Navigator(cn.World(), 5.0, 0.25, cn.Footprint.circle(0.3), (0, 0, 0), (1, 1))

@@ -36,6 +36,8 @@ COLUMNS = [
     ("replans", "re-plans", "{:d}"),
     ("compute_time_mean", "step [ms]", "{:.2f}"),
 ]
+#: Metrics stored in SI units but shown scaled (seconds shown as milliseconds).
+SCALE = {"compute_time_mean": 1e3, "compute_time_max": 1e3}
 
 
 @dataclasses.dataclass
@@ -80,7 +82,7 @@ def _fmt(metrics: Dict, key: str, fmt: str) -> str:
         return fmt.format(int(value))
     if isinstance(value, float) and not math.isfinite(value):
         return "–"
-    return fmt.format(float(value))
+    return fmt.format(float(value) * SCALE.get(key, 1.0))
 
 
 def metrics_table(rows: Sequence[Tuple[str, object]], markdown: bool = True) -> str:

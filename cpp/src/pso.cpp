@@ -151,7 +151,9 @@ const PsoResult& ParticleSwarm::minimize(ObjectiveRef objective, const double* l
     const double previous_best = best;
     for (int i = 0; i < n; ++i) {
       const double* x = &x_[static_cast<std::size_t>(i) * dim];
-      double f = objective(x);
+      // Only a value <= the personal best changes anything (it is <= the global best's rival
+      // too): the objective may stop early above it.
+      double f = objective(x, iter == 0 ? kInf : p_fitness_[i]);
       if (std::isnan(f)) f = kInf;
       ++result_.evaluations;
       double* p = &p_[static_cast<std::size_t>(i) * dim];

@@ -1,1 +1,218 @@
-// Placeholder: filled by its issue.
+#include "chairnav/pso_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "chairnav/errors.hpp"
+
+namespace chairnav {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+PsoParams PsoParams::paper() {
+  PsoParams p;
+  const PsoOptions swarm = PsoOptions::paper();
+  p.variant = swarm.variant;
+  p.cognitive = swarm.cognitive;
+  p.social = swarm.social;
+  p.max_velocity_fraction = swarm.max_velocity_fraction;
+  p.horizon_steps = 1;
+  p.integration = Integration::Euler;
+  p.check_arc = false;
+  p.influence_distance = kInf;
+  p.safety_margin = 0.0;
+  p.bearing_weight = 0.0;
+  p.warm_start = false;
+  p.brake_candidate = false;
+  p.comfort_max_dv = kInf;
+  p.comfort_max_dw = kInf;
+  return p;
+}
+
+PsoOptions PsoParams::swarm_options() const {
+  PsoOptions o;
+  o.particles = particles;
+  o.iterations = iterations;
+  o.variant = variant;
+  o.inertia = inertia;
+  o.cognitive = cognitive;
+  o.social = social;
+  o.max_velocity_fraction = max_velocity_fraction;
+  o.early_stop_patience = early_stop_patience;
+  o.early_stop_tolerance = early_stop_tolerance;
+  o.seed = seed;
+  return o;
+}
+
+void PsoParams::validate() const {
+  require_positive(dt, "dt");
+  limits.validate();
+  swarm_options().validate();
+  require_non_negative(alpha1, "alpha1");
+  require_non_negative(alpha2, "alpha2");
+  require_non_negative(alpha3, "alpha3");
+  detail::require_count(horizon_steps, "horizon_steps");
+  if (integration != Integration::Euler && integration != Integration::ExactArc) {
+    throw InvalidArgument("integration must be euler or exact-arc, got " +
+                          std::to_string(static_cast<int>(integration)));
+  }
+  detail::require_positive_or_inf(influence_distance, "influence_distance");
+  require_non_negative(safety_margin, "safety_margin");
+  require_non_negative(bearing_weight, "bearing_weight");
+  detail::require_positive_or_inf(comfort_max_dv, "comfort_max_dv");
+  detail::require_positive_or_inf(comfort_max_dw, "comfort_max_dw");
+  if (clearance_backend != ClearanceBackend::Analytic && clearance_backend != ClearanceBackend::Fcl) {
+    throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
+                          std::to_string(static_cast<int>(clearance_backend)));
+  }
+}
+
+namespace {
+const PsoParams& validated(const PsoParams& p) {
+  p.validate();
+  return p;
+}
+}  // namespace
+
+PsoPlanner::PsoPlanner(const PsoParams& params, const Footprint& footprint)
+    : params_(validated(params)),
+      unicycle_(params.limits),
+      clearance_(footprint, params.clearance_backend),
+      swarm_(2, params.swarm_options()) {}
+
+void PsoPlanner::reset() { swarm_.reseed(params_.seed); }
+
+void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const World& world) {
+  state.pose.validate("pose");
+  if (!std::isfinite(waypoint.x()) || !std::isfinite(waypoint.y())) {
+    throw InvalidArgument("waypoint must be finite, got (" + detail::fmt(waypoint.x()) + ", " +
+                          detail::fmt(waypoint.y()) + ")");
+  }
+  pose_ = state.pose;
+  waypoint_ = waypoint;
+  window_ = CommandWindow::around(params_.limits, state.last_command, params_.dt,
+                                  params_.comfort_max_dv, params_.comfort_max_dw);
+  const Vec2 to_goal = waypoint - pose_.position();
+  has_bearing_ = to_goal.norm() > 1e-9;
+  bearing_ = has_bearing_ ? std::atan2(to_goal.y(), to_goal.x()) : 0.0;
+  // Everything the footprint can touch within the horizon, plus what can still cost something.
+  // The braking fallback may leave the comfort window, never the acceleration window, so the
+  // reach uses the latter.
+  const CommandWindow hard = CommandWindow::around(params_.limits, state.last_command, params_.dt);
+  const double reach = std::max(window_.v_max, hard.v_max) * prediction_time() +
+                       clearance_.footprint().bounding_radius() + params_.influence_distance +
+                       params_.safety_margin;
+  clearance_.gather(world, detail::square_region(pose_.position(), reach), pose_.position());
+  start_clearance_ = clearance_.clearance(pose_);
+  margin_ = detail::effective_margin(params_.safety_margin, start_clearance_);
+}
+
+PsoCandidate PsoPlanner::evaluate(const Command& command) const {
+  return evaluate_below(command, kInf);
+}
+
+PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) const {
+  PsoCandidate c;
+  const double v = command.v, w = command.w;
+  const double T = prediction_time();
+  // Eq. (8): the predicted pose after the horizon, the command held constant.
+  if (params_.integration == Integration::Euler) {
+    Pose2 p = pose_;
+    for (int k = 0; k < params_.horizon_steps; ++k) p = Unicycle::step_euler(p, v, w, params_.dt);
+    c.predicted = p;
+  } else {
+    c.predicted = Unicycle::step_exact(pose_, v, w, T);
+  }
+  // Eq. (9).
+  const double dx = c.predicted.x - waypoint_.x(), dy = c.predicted.y - waypoint_.y();
+  c.distance_term = params_.alpha1 * (dx * dx + dy * dy);
+  c.heading_term = params_.alpha2 * std::abs(w) * T;
+  if (params_.bearing_weight > 0.0 && has_bearing_) {
+    c.bearing_term =
+        params_.bearing_weight * std::abs(angle_difference(bearing_, c.predicted.theta));
+  }
+  // The clearance term is >= 0 and a collision is +inf: above the bound, the cheap terms are
+  // already a valid answer (see ObjectiveRef).
+  c.fitness = c.distance_term + c.heading_term + c.bearing_term;
+  if (c.fitness > bound) return c;
+  // rho: the footprint's clearance at the predicted pose. Only obstacles within the influence
+  // distance matter when the term is saturated.
+  const bool saturated = std::isfinite(params_.influence_distance);
+  c.clearance = clearance_.clearance(c.predicted, saturated ? params_.influence_distance : kInf);
+  if (c.clearance <= margin_) {
+    c.collision = true;
+    c.fitness = kInf;
+    return c;
+  }
+  if (saturated) {
+    c.clearance_term = std::isinf(c.clearance)
+                           ? 0.0
+                           : params_.alpha3 * (1.0 / c.clearance - 1.0 / params_.influence_distance);
+  } else {
+    c.clearance_term = params_.alpha3 / c.clearance;  // 0 for an empty world
+  }
+  c.fitness += c.clearance_term;
+  if (c.fitness > bound || !params_.check_arc) return c;
+  // The end of the arc is free for (rho - margin) / rate before T; a clearance beyond the query
+  // cap is at least the cap.
+  const double rate = std::abs(v) + clearance_.footprint().bounding_radius() * std::abs(w);
+  const double end = std::isinf(c.clearance) ? params_.influence_distance : c.clearance;
+  const double free_after = rate > 0.0 ? T - (end - margin_) / rate : 0.0;
+  if (free_after > 0.0) {
+    const ArcCheck arc = clearance_.check_arc(pose_, v, w, T, margin_, start_clearance_,
+                                              free_after, kArcQueryBudget);
+    if (arc.collision) {
+      c.collision = true;
+      c.fitness = kInf;
+    }
+  }
+  return c;
+}
+
+Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, const World& world) {
+  prepare(state, waypoint, world);
+  const double lower[2] = {window_.v_min, window_.w_min};
+  const double upper[2] = {window_.v_max, window_.w_max};
+  double guesses[4];
+  int n_guesses = 0;
+  if (params_.brake_candidate) {
+    const Command brake = window_.clamp({0.0, 0.0});
+    guesses[2 * n_guesses] = brake.v;
+    guesses[2 * n_guesses + 1] = brake.w;
+    ++n_guesses;
+  }
+  if (params_.warm_start) {
+    const Command last = window_.clamp(state.last_command);
+    guesses[2 * n_guesses] = last.v;
+    guesses[2 * n_guesses + 1] = last.w;
+    ++n_guesses;
+  }
+  auto objective = [this](const double* x, double bound) {
+    return evaluate_below({x[0], x[1]}, bound).fitness;
+  };
+  const PsoResult& r = swarm_.minimize(objective, lower, upper, guesses, n_guesses);
+
+  Command out{swarm_.best()[0], swarm_.best()[1]};
+  diagnostics_ = PlannerDiagnostics{};
+  diagnostics_.iterations = r.iterations;
+  diagnostics_.evaluations = r.evaluations;
+  diagnostics_.gathered = static_cast<int>(clearance_.gathered());
+  diagnostics_.feasible = std::isfinite(r.fitness);
+  if (!diagnostics_.feasible) {
+    // Nothing safe inside the (comfort) window: stop as hard as the chair allows.
+    out = unicycle_.limit({0.0, 0.0}, state.last_command, params_.dt);
+  }
+  const PsoCandidate best = evaluate(out);
+  diagnostics_.fitness = diagnostics_.feasible ? r.fitness : best.fitness;
+  diagnostics_.distance_term = best.distance_term;
+  diagnostics_.heading_term = best.heading_term;
+  diagnostics_.clearance_term = best.clearance_term;
+  diagnostics_.bearing_term = best.bearing_term;
+  diagnostics_.clearance = best.clearance;
+  return out;
+}
+
+}  // namespace chairnav

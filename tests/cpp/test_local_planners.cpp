@@ -1,2 +1,822 @@
-// Placeholder: filled by its issue.
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <new>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "chairnav/dwa_planner.hpp"
+#include "chairnav/errors.hpp"
+#include "chairnav/local_planner.hpp"
+#include "chairnav/potential_field_planner.hpp"
+#include "chairnav/pso_planner.hpp"
+
+// Counts heap allocations so a test can check that the PSO control step allocates nothing.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
+#endif
+namespace {
+std::atomic<long> g_allocations{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace chairnav;
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+template <class F>
+void expect_throws_with(F&& f, const std::string& message) {
+  try {
+    f();
+    FAIL() << "no exception, expected: " << message;
+  } catch (const InvalidArgument& e) {
+    EXPECT_EQ(std::string(e.what()), message);
+  }
+}
+
+// A world of random boxes, discs and triangles around the origin, none covering `keep_free`.
+World random_world(std::mt19937& rng, int n, double half_extent, const Vec2& keep_free,
+                   double free_radius) {
+  std::uniform_real_distribution<double> pos(-half_extent, half_extent), size(0.1, 0.6),
+      angle(-kPi, kPi), kind(0.0, 1.0);
+  World w;
+  while (static_cast<int>(w.size()) < n) {
+    const Vec2 c(pos(rng), pos(rng));
+    if ((c - keep_free).norm() < free_radius) continue;
+    const double k = kind(rng);
+    if (k < 0.6) {
+      w.add_box(c, {size(rng), size(rng)}, angle(rng));
+    } else if (k < 0.85) {
+      w.add_circle(c, 0.5 * size(rng));
+    } else {
+      const double r = size(rng), a = angle(rng);
+      w.add_polygon({c + r * Vec2(std::cos(a), std::sin(a)),
+                     c + r * Vec2(std::cos(a + 2.2), std::sin(a + 2.2)),
+                     c + r * Vec2(std::cos(a + 4.1), std::sin(a + 4.1))});
+    }
+  }
+  return w;
+}
+
+// The lowest Eq. (10) value on a dense grid over the planner's window (after prepare()).
+double grid_minimum(const PsoPlanner& planner, int n, Command* arg = nullptr) {
+  const CommandWindow& win = planner.window();
+  double best = kInf;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const Command c{win.v_min + (win.v_max - win.v_min) * i / (n - 1),
+                      win.w_min + (win.w_max - win.w_min) * j / (n - 1)};
+      const double f = planner.evaluate(c).fitness;
+      if (f < best) {
+        best = f;
+        if (arg) *arg = c;
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// CommandWindow and LocalClearance
+
+TEST(CommandWindow, IntersectsVelocityAndAccelerationLimits) {
+  UnicycleLimits lim;  // 0.8 m/s, 1.5 rad/s, no acceleration limits
+  CommandWindow full = CommandWindow::around(lim, {0.3, 0.2}, 0.1);
+  EXPECT_EQ(full.v_min, 0.0);
+  EXPECT_EQ(full.v_max, 0.8);
+  EXPECT_EQ(full.w_min, -1.5);
+  EXPECT_EQ(full.w_max, 1.5);
+  lim.max_linear_acceleration = 1.0;
+  lim.max_angular_acceleration = 2.0;
+  CommandWindow w = CommandWindow::around(lim, {0.75, -1.4}, 0.1);
+  EXPECT_NEAR(w.v_min, 0.65, 1e-12);
+  EXPECT_EQ(w.v_max, 0.8);
+  EXPECT_EQ(w.w_min, -1.5);
+  EXPECT_NEAR(w.w_max, -1.2, 1e-12);
+  // A last command outside the limits is clamped first (as Unicycle::limit does).
+  CommandWindow out = CommandWindow::around(lim, {-1.0, 9.0}, 0.1);
+  EXPECT_EQ(out.v_min, 0.0);
+  EXPECT_NEAR(out.v_max, 0.1, 1e-12);
+  EXPECT_NEAR(out.w_min, 1.3, 1e-12);
+  EXPECT_EQ(out.w_max, 1.5);
+  // Comfort limits narrow it further.
+  CommandWindow comfy = CommandWindow::around(lim, {0.4, 0.0}, 0.1, 0.05, 0.1);
+  EXPECT_NEAR(comfy.v_min, 0.35, 1e-12);
+  EXPECT_NEAR(comfy.v_max, 0.45, 1e-12);
+  EXPECT_NEAR(comfy.w_max, 0.1, 1e-12);
+  EXPECT_TRUE(comfy.contains({0.4, 0.05}));
+  EXPECT_FALSE(comfy.contains({0.5, 0.0}));
+  expect_throws_with([&] { CommandWindow::around(lim, {std::nan(""), 0.0}, 0.1); },
+                     "last_command.v must be finite, got nan");
+}
+
+TEST(LocalClearance, AnalyticDistancesMatchFclForRandomScenes) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Footprint& fp : {Footprint::circle(0.45), Footprint::rectangle(),
+                              Footprint::rectangle(0.9, 0.6, -0.1)}) {
+    int separated = 0, overlapping = 0;
+    for (int scene = 0; scene < 40; ++scene) {
+      World w = random_world(rng, 8, 3.0, Vec2(10, 10), 0.0);
+      LocalClearance analytic(fp, ClearanceBackend::Analytic);
+      LocalClearance fcl(fp, ClearanceBackend::Fcl);
+      const Aabb2 everything = detail::square_region(Vec2::Zero(), kInf);
+      analytic.gather(w, everything, Vec2::Zero());
+      fcl.gather(w, everything, Vec2::Zero());
+      ASSERT_EQ(analytic.gathered(), w.size());
+      for (int q = 0; q < 25; ++q) {
+        const Pose2 p(2.5 * u(rng), 2.5 * u(rng), kPi * u(rng));
+        const double ref = w.clearance(fp, p);
+        const double a = analytic.clearance(p);
+        const double b = fcl.clearance(p);
+        if (ref > 1e-6) {
+          ++separated;
+          EXPECT_NEAR(a, ref, 1e-6);
+          EXPECT_NEAR(b, ref, 1e-6);
+        } else if (ref < -1e-6) {
+          ++overlapping;
+          EXPECT_LE(a, 0.0);
+          EXPECT_LE(b, 0.0);
+        }
+        // Per obstacle, with nearest points, against World::distance_to.
+        const std::size_t k = static_cast<std::size_t>(q) % analytic.gathered();
+        const DistanceResult da = analytic.distance_to(k, p);
+        const DistanceResult dr = w.distance_to(analytic.obstacle_index(k), fp, p);
+        EXPECT_EQ(da.obstacle, dr.obstacle);
+        if (dr.distance > 1e-6) {
+          EXPECT_NEAR(da.distance, dr.distance, 1e-6);
+          EXPECT_NEAR((da.point_on_footprint - da.point_on_obstacle).norm(), da.distance, 1e-9);
+          // FCL's GJK nearest points are accurate to ~1e-4 m; ours are exact.
+          EXPECT_NEAR((da.point_on_obstacle - dr.point_on_obstacle).norm(), 0.0, 1e-3);
+        } else if (dr.distance < -1e-6) {
+          EXPECT_LE(da.distance, 0.0);
+        }
+      }
+    }
+    EXPECT_GT(separated, 400);
+    EXPECT_GT(overlapping, 20);
+  }
+}
+
+TEST(LocalClearance, GatherRegionAndCapLimitWhatIsSeen) {
+  World w;
+  w.add_box({3.0, 0.0}, {1.0, 1.0});     // 2.5 m ahead of the origin
+  w.add_circle({0.0, -1.5}, 0.5);        // 1.0 m to the right
+  w.add_box({20.0, 20.0}, {1.0, 1.0});   // far away
+  const Footprint disc = Footprint::circle(0.4);
+  LocalClearance lc(disc);
+  lc.gather(w, detail::square_region(Vec2::Zero(), 5.0), Vec2::Zero());
+  EXPECT_EQ(lc.gathered(), 2u);
+  EXPECT_EQ(lc.obstacle_index(0), 1);  // nearest first
+  const Pose2 origin(0, 0, 0);
+  EXPECT_NEAR(lc.clearance(origin), 0.6, 1e-12);
+  EXPECT_NEAR(lc.clearance(origin, 0.61), 0.6, 1e-12);
+  EXPECT_EQ(lc.clearance(origin, 0.6), kInf);  // nothing strictly nearer than the cap
+  EXPECT_NEAR(lc.clearance(Pose2(2.0, 0.0, 1.0)), 0.1, 1e-12);
+  expect_throws_with([&] { lc.obstacle_index(2); }, "gathered obstacle 2 is out of range for 2 gathered");
+}
+
+TEST(LocalClearance, ArcCheckFindsTheFirstContactOnStraightLinesAndTurns) {
+  World w;
+  w.add_box({3.0, 0.0}, {0.2, 4.0});  // a wall, its face at x = 2.9
+  const Footprint disc = Footprint::circle(0.4);
+  LocalClearance lc(disc);
+  lc.gather(w, detail::square_region(Vec2::Zero(), 10.0), Vec2::Zero());
+  // Straight at the wall at 0.5 m/s: contact with a 0.1 m margin when x + 0.4 = 2.8.
+  ArcCheck hit = lc.check_arc(Pose2(0, 0, 0), 0.5, 0.0, 10.0, 0.1);
+  EXPECT_TRUE(hit.collision);
+  EXPECT_NEAR(hit.time, 2.4 / 0.5, 1e-3 / 0.5 + 1e-9);  // contact declared within 1 mm
+  EXPECT_LE(hit.queries, 64);
+  // Parallel to the wall: free, and the check stops once nothing is within reach.
+  ArcCheck free = lc.check_arc(Pose2(0, 0, kPi / 2), 0.5, 0.0, 4.0, 0.1);
+  EXPECT_FALSE(free.collision);
+  EXPECT_EQ(free.time, 4.0);
+  EXPECT_NEAR(free.min_clearance, 2.5, 1e-12);
+  // A rectangle turning on the spot next to the wall sweeps its front corners into it.
+  const Footprint chair = Footprint::rectangle(1.1, 0.7, 0.3);
+  LocalClearance rect(chair);
+  rect.gather(w, detail::square_region(Vec2::Zero(), 10.0), Vec2::Zero());
+  const Pose2 beside(2.0, 0.0, kPi / 2);  // clear by 0.55 m, but its corners reach 0.89 m
+  EXPECT_GT(rect.clearance(beside), 0.5);
+  ArcCheck spin = rect.check_arc(beside, 0.0, -1.0, kPi, 0.0);
+  EXPECT_TRUE(spin.collision);
+  // The first contact: the front-right corner (0.85, -0.35) reaches x = 2.9 at that angle.
+  const double r = std::hypot(0.85, 0.35), phi0 = std::atan2(-0.35, 0.85);
+  // corner x(t) = 2 + r cos(pi/2 + phi0 - t) = 2.9
+  const double t_contact = kPi / 2 + phi0 - std::acos(0.9 / r);
+  // Declared within 1 mm of contact, which the corner approaches at a shallow angle.
+  EXPECT_LE(spin.time, t_contact + 1e-9);
+  EXPECT_GT(spin.time, t_contact - 0.02);
+  EXPECT_LE(w.clearance(chair, Unicycle::step_exact(beside, 0.0, -1.0, spin.time)), 1e-3 + 1e-9);
+}
+
+TEST(LocalClearance, ArcCheckAgreesWithDenseSamplingOnRandomArcs) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Footprint chair = Footprint::rectangle();
+  int collisions = 0, free = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    World w = random_world(rng, 12, 3.0, Vec2::Zero(), 1.0);
+    LocalClearance lc(chair);
+    lc.gather(w, detail::square_region(Vec2::Zero(), kInf), Vec2::Zero());
+    const Pose2 start(0.0, 0.0, kPi * u(rng));
+    if (w.clearance(chair, start) <= 0.05) continue;
+    const double v = 0.4 * (1 + u(rng)), om = 1.5 * u(rng), T = 2.0;
+    const ArcCheck arc = lc.check_arc(start, v, om, T, 0.05);
+    // Reference: the clearance sampled every millisecond along the arc.
+    double first = kInf;
+    for (int k = 0; k <= 2000; ++k) {
+      const double t = T * k / 2000;
+      if (w.clearance(chair, Unicycle::step_exact(start, v, om, t)) <= 0.05) {
+        first = t;
+        break;
+      }
+    }
+    if (arc.collision) {
+      ++collisions;
+      // Never later than the sampled contact; earlier only by the contact tolerance.
+      EXPECT_LE(arc.time, first + 1e-3) << trial;
+      if (arc.queries < 64) {  // else: the query budget ran out on a skimming arc (conservative)
+        const Pose2 at = Unicycle::step_exact(start, v, om, arc.time);
+        EXPECT_LE(w.clearance(chair, at), 0.05 + 2e-3) << trial;
+      }
+    } else {
+      ++free;
+      EXPECT_EQ(first, kInf) << trial;
+    }
+  }
+  EXPECT_GT(collisions, 40);
+  EXPECT_GT(free, 40);
+}
+
+// ---------------------------------------------------------------------------------------------
+// PSO planner
+
+TEST(PsoPlanner, FreeSpaceWaypointAheadGivesZeroTurnAndTheEq10Speed) {
+  // Paper preset: one Euler period, d_f = (D - v dt)^2, heading alpha2 |w| dt, no obstacles;
+  // the minimiser is w = 0 and v = min(v_max, D / dt), with fitness alpha1 (D - v dt)^2. The
+  // paper's undamped swarm gets there less precisely than the default constriction swarm.
+  const PsoParams paper = PsoParams::paper();
+  for (const double D : {5.0, 0.05}) {
+    PsoPlanner pso(paper, Footprint::circle(0.4));
+    World empty;
+    const Command c = pso.compute({Pose2(1.0, 2.0, 0.5), {}},
+                                  Vec2(1.0 + D * std::cos(0.5), 2.0 + D * std::sin(0.5)), empty);
+    const double v_star = std::min(0.8, D / 0.1);
+    const double f_star = paper.alpha1 * std::pow(D - v_star * 0.1, 2);
+    EXPECT_NEAR(c.w, 0.0, 1e-2) << D;
+    EXPECT_NEAR(c.v, v_star, D > 1 ? 1e-12 : 0.05) << D;  // at the bound the clamp (6) is exact
+    EXPECT_TRUE(pso.diagnostics().feasible);
+    EXPECT_NEAR(pso.diagnostics().fitness, f_star, 1e-4) << D;
+    EXPECT_NEAR(pso.diagnostics().fitness,
+                paper.alpha1 * std::pow(D - c.v * 0.1, 2) + paper.alpha2 * std::abs(c.w) * 0.1,
+                1e-9);
+  }
+  // Default: the 1.5 s exact-arc prediction; v = min(v_max, D / T), w = 0.
+  const PsoParams improved;
+  for (const double D : {5.0, 0.6}) {
+    PsoPlanner pso(improved, Footprint::rectangle());
+    World empty;
+    const Command c = pso.compute({Pose2(0, 0, 0), {0.8, 0.0}}, Vec2(D, 0.0), empty);
+    const double v_star = std::min(0.8, D / 1.5);
+    EXPECT_NEAR(c.w, 0.0, 1e-3) << D;
+    EXPECT_NEAR(c.v, v_star, 5e-3) << D;
+    EXPECT_NEAR(pso.diagnostics().fitness, improved.alpha1 * std::pow(D - 1.5 * v_star, 2), 1e-4);
+  }
+}
+
+TEST(PsoPlanner, BestFitnessMatchesADenseGridSearchOverManyRandomStates) {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const PsoParams presets[] = {PsoParams{}, PsoParams::paper()};
+  for (int preset = 0; preset < 2; ++preset) {
+    PsoParams params = presets[preset];
+    params.seed = 5;
+    if (preset == 0) {
+      params.limits.max_linear_acceleration = 2.0;
+      params.limits.max_angular_acceleration = 4.0;
+    }
+    double worst = 0.0;
+    int compared = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+      const Footprint fp = trial % 2 ? Footprint::rectangle() : Footprint::circle(0.45);
+      PsoPlanner pso(params, fp);
+      World w = random_world(rng, 15, 4.0, Vec2::Zero(), 1.2);
+      const PlannerState state{Pose2(0.2 * u(rng), 0.2 * u(rng), kPi * u(rng)),
+                               {0.4 * (1 + u(rng)), 1.5 * u(rng)}};
+      const Vec2 wp(4.0 * u(rng), 4.0 * u(rng));
+      pso.compute(state, wp, w);
+      const double found = pso.diagnostics().fitness;
+      pso.prepare(state, wp, w);
+      const double grid = grid_minimum(pso, 121);
+      if (!std::isfinite(grid)) continue;
+      ++compared;
+      ASSERT_TRUE(std::isfinite(found)) << trial;
+      const double gap = (found - grid) / std::max(1.0, std::abs(grid));
+      worst = std::max(worst, gap);
+      EXPECT_LT(gap, preset == 0 ? 2e-3 : 2e-2) << "preset " << preset << " trial " << trial;
+    }
+    EXPECT_GT(compared, 50);
+    RecordProperty(preset == 0 ? "default_worst_gap" : "paper_worst_gap", std::to_string(worst));
+  }
+}
+
+TEST(PsoPlanner, EveryCommandRespectsTheLimitsAndTheAccelerationWindow) {
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PsoParams params;
+  params.particles = 30;
+  params.iterations = 10;
+  params.limits = {0.6, 1.2, 0.8, 2.5};
+  params.comfort_max_dv = 0.05;
+  PsoParams paper = PsoParams::paper();
+  paper.particles = 30;
+  paper.iterations = 10;
+  paper.limits = params.limits;
+  for (const PsoParams& p : {params, paper}) {
+    PsoPlanner pso(p, Footprint::rectangle());
+    for (int trial = 0; trial < 300; ++trial) {
+      World w = random_world(rng, 10, 3.0, Vec2::Zero(), trial % 3 == 0 ? 0.0 : 1.0);
+      const Command last{1.0 * u(rng) + 0.3, 2.0 * u(rng)};  // sometimes outside the limits
+      const PlannerState state{Pose2(0, 0, kPi * u(rng)), last};
+      const Command c = pso.compute(state, Vec2(3 * u(rng), 3 * u(rng)), w);
+      const Command prev = Unicycle(p.limits).clamp(last);
+      EXPECT_GE(c.v, 0.0);
+      EXPECT_LE(c.v, 0.6);
+      EXPECT_LE(std::abs(c.w), 1.2);
+      EXPECT_LE(std::abs(c.v - prev.v), 0.8 * 0.1 + 1e-12);
+      EXPECT_LE(std::abs(c.w - prev.w), 2.5 * 0.1 + 1e-12);
+      if (pso.diagnostics().feasible) {
+        EXPECT_LE(std::abs(c.v - prev.v), p.comfort_max_dv + 1e-12);
+        EXPECT_LE(std::abs(c.w - prev.w), p.comfort_max_dw + 1e-12);
+      }
+    }
+  }
+}
+
+TEST(PsoPlanner, NeverReturnsAPredictedCollisionWhenAFreeCommandExists) {
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int feasible = 0, infeasible = 0;
+  for (const PsoParams& base : {PsoParams{}, PsoParams::paper()}) {
+    for (int trial = 0; trial < 150; ++trial) {
+      PsoParams p = base;
+      p.seed = static_cast<std::uint64_t>(trial);
+      PsoPlanner pso(p, Footprint::rectangle());
+      // Dense clutter close to the chair: many commands collide.
+      World w = random_world(rng, 40, 2.5, Vec2::Zero(), 0.9);
+      const PlannerState state{Pose2(0, 0, kPi * u(rng)), {0.4 + 0.4 * u(rng), u(rng)}};
+      if (w.clearance(pso.footprint(), state.pose) <= 0.0) continue;
+      const Vec2 wp(3 * u(rng), 3 * u(rng));
+      const Command c = pso.compute(state, wp, w);
+      const bool said_feasible = pso.diagnostics().feasible;
+      pso.prepare(state, wp, w);
+      const bool exists = std::isfinite(grid_minimum(pso, 61));
+      if (exists) {
+        ++feasible;
+        EXPECT_TRUE(said_feasible) << trial;
+        EXPECT_FALSE(pso.evaluate(c).collision) << trial;
+      } else {
+        ++infeasible;
+        EXPECT_FALSE(said_feasible) << trial;
+      }
+    }
+  }
+  EXPECT_GT(feasible, 150);
+  RecordProperty("infeasible_states", std::to_string(infeasible));
+}
+
+TEST(PsoPlanner, BoxedInChairBrakesAndReportsInfeasible) {
+  World w;  // walls 2 cm from the chair on every side
+  const Footprint chair = Footprint::rectangle(1.1, 0.7, 0.3);
+  w.add_box({0.3, 0.47}, {2.0, 0.2});
+  w.add_box({0.3, -0.47}, {2.0, 0.2});
+  w.add_box({0.97, 0.0}, {0.2, 2.0});
+  w.add_box({-0.37, 0.0}, {0.2, 2.0});
+  ASSERT_GT(w.clearance(chair, Pose2(0, 0, 0)), 0.0);
+  PsoParams p;
+  p.limits.max_linear_acceleration = 1.0;  // cannot stop at once from 0.5 m/s
+  PsoPlanner pso(p, chair);
+  const Command c = pso.compute({Pose2(0, 0, 0), {0.5, 0.3}}, Vec2(5, 0), w);
+  EXPECT_FALSE(pso.diagnostics().feasible);
+  EXPECT_NEAR(c.v, 0.4, 1e-12);  // the strongest braking the acceleration limit allows
+  EXPECT_EQ(c.w, 0.0);
+}
+
+TEST(PsoPlanner, SameSeedSameCommandsAndResetRestartsTheStream) {
+  std::mt19937 rng(4);
+  World w = random_world(rng, 20, 4.0, Vec2::Zero(), 1.2);
+  PsoParams p;
+  p.seed = 99;
+  PsoPlanner a(p, Footprint::rectangle()), b(p, Footprint::rectangle());
+  p.seed = 100;
+  PsoPlanner other(p, Footprint::rectangle());
+  std::vector<PlannerState> states;
+  for (int k = 0; k < 5; ++k) states.push_back({Pose2(0.1 * k, 0.0, 0.2 * k), {0.3, 0.1}});
+  std::vector<Command> first;
+  bool differs = false;
+  for (const auto& s : states) {
+    const Command ca = a.compute(s, Vec2(3, 2), w);
+    const Command cb = b.compute(s, Vec2(3, 2), w);
+    const Command co = other.compute(s, Vec2(3, 2), w);
+    EXPECT_EQ(ca.v, cb.v);
+    EXPECT_EQ(ca.w, cb.w);
+    differs = differs || ca.v != co.v || ca.w != co.w;
+    first.push_back(ca);
+  }
+  EXPECT_TRUE(differs);
+  a.reset();
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const Command c = a.compute(states[k], Vec2(3, 2), w);
+    EXPECT_EQ(c.v, first[k].v);
+    EXPECT_EQ(c.w, first[k].w);
+  }
+}
+
+TEST(PsoPlanner, ControlStepAllocatesNothingAfterWarmUp) {
+  std::mt19937 rng(2);
+  World w = random_world(rng, 300, 8.0, Vec2::Zero(), 1.2);
+  for (const Footprint& fp : {Footprint::rectangle(), Footprint::circle(0.45)}) {
+    PsoPlanner pso(PsoParams{}, fp);
+    pso.compute({Pose2(0, 0, 0), {0.5, 0.0}}, Vec2(4, 1), w);
+    const long before = g_allocations.load();
+    for (int k = 0; k < 5; ++k) pso.compute({Pose2(0.05 * k, 0, 0.1 * k), {0.5, 0.1}}, Vec2(4, 1), w);
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_GT(pso.diagnostics().gathered, 5);
+  }
+}
+
+TEST(PsoPlanner, DiagnosticsAddUpToTheFitness) {
+  World w;
+  w.add_box({2.0, 0.8}, {0.5, 0.5});
+  PsoPlanner pso(PsoParams{}, Footprint::rectangle());
+  const Command c = pso.compute({Pose2(0, 0, 0), {0.5, 0.0}}, Vec2(4, 0), w);
+  const PlannerDiagnostics& d = pso.diagnostics();
+  EXPECT_NEAR(d.fitness, d.distance_term + d.heading_term + d.clearance_term + d.bearing_term, 1e-12);
+  EXPECT_EQ(d.iterations, 30);
+  EXPECT_EQ(d.evaluations, 100 * 30);
+  EXPECT_EQ(d.gathered, 1);
+  const PsoCandidate e = pso.evaluate(c);
+  EXPECT_EQ(e.fitness, d.fitness);
+  EXPECT_NEAR(e.heading_term, 0.25 * std::abs(c.w) * 1.5, 1e-12);
+  EXPECT_NEAR(e.clearance, w.clearance(pso.footprint(), e.predicted), 1e-9);
+  EXPECT_NEAR(e.clearance_term, 0.1 * (1.0 / e.clearance - 1.0), 1e-9);
+}
+
+TEST(PsoPlanner, PaperFitnessIsEq10OnTheEulerPredictedPose) {
+  World w;
+  w.add_circle({1.0, 2.0}, 0.3);
+  PsoParams p = PsoParams::paper();
+  const Footprint fp = Footprint::rectangle();
+  PsoPlanner pso(p, fp);
+  const Pose2 pose(0.2, 0.1, 0.7);
+  const Vec2 wp(3.0, -1.0);
+  pso.prepare({pose, {}}, wp, w);
+  for (const Command c : {Command{0.5, 0.3}, Command{0.8, -1.5}, Command{0.0, 1.0}}) {
+    const Pose2 next = Unicycle::step_euler(pose, c.v, c.w, 0.1);  // Eq. (8)
+    const double df = (next.position() - wp).squaredNorm();         // Eq. (9)
+    const double rho = w.clearance(fp, next);
+    const PsoCandidate e = pso.evaluate(c);
+    EXPECT_NEAR(e.fitness, p.alpha1 * df + p.alpha2 * std::abs(c.w * 0.1) + p.alpha3 / rho, 1e-9);
+    EXPECT_NEAR(e.predicted.x, next.x, 1e-15);
+    EXPECT_NEAR(e.predicted.theta, next.theta, 1e-15);
+  }
+  // A predicted collision is infinite.
+  World wall;
+  wall.add_box({1.0, 0.0}, {0.2, 2.0});
+  PsoPlanner blocked(p, fp);
+  blocked.prepare({Pose2(0.0, 0.0, 0.0), {}}, Vec2(3, 0), wall);
+  EXPECT_TRUE(std::isinf(blocked.evaluate({0.8, 0.0}).fitness));  // front reaches x = 0.93
+  EXPECT_TRUE(blocked.evaluate({0.8, 0.0}).collision);
+  EXPECT_TRUE(std::isfinite(blocked.evaluate({0.2, 0.0}).fitness));
+}
+
+TEST(PsoPlanner, PaperPresetNeverTurnsACircularChairWhileTheDefaultDoes) {
+  // With Eq. (8) over one period the predicted position does not depend on w: the paper's
+  // fitness cannot steer toward a way-point beside the chair (see pso_planner.hpp).
+  World empty;
+  PsoPlanner paper(PsoParams::paper(), Footprint::circle(0.4));
+  PsoPlanner improved(PsoParams{}, Footprint::circle(0.4));
+  const Command cp = paper.compute({Pose2(0, 0, 0), {}}, Vec2(0, 3), empty);
+  const Command ci = improved.compute({Pose2(0, 0, 0), {}}, Vec2(0, 3), empty);
+  EXPECT_NEAR(cp.w, 0.0, 1e-3);
+  EXPECT_GT(ci.w, 0.25);  // turns left, as fast as the comfort limit allows from rest
+}
+
+TEST(PsoPlanner, TurnsAwayFromAnObstacleAhead) {
+  World w;
+  w.add_circle({2.2, 0.45}, 0.3);  // ahead, blocking the left half of the chair's way
+  PsoPlanner pso(PsoParams{}, Footprint::rectangle());
+  Pose2 pose(0, 0, 0);
+  Command last{0.5, 0.0};
+  double min_clearance = kInf, heading_min = 0.0;
+  for (int k = 0; k < 60; ++k) {
+    last = pso.compute({pose, last}, Vec2(5.0, 0.0), w);
+    pose = Unicycle().step(pose, last, 0.1);
+    min_clearance = std::min(min_clearance, w.clearance(pso.footprint(), pose));
+    heading_min = std::min(heading_min, pose.theta);
+  }
+  EXPECT_LT(heading_min, -0.1);  // swerved right, away from the obstacle
+  EXPECT_GT(min_clearance, 0.0);
+  EXPECT_GT(pose.x, 3.0);  // and got past it
+}
+
+TEST(PsoPlanner, ClosedLoopReachesWaypointsSmoothlyWithoutCollision) {
+  // A gap in a wall and a slalom: the default planner reaches every way-point (acceptance 0.3 m)
+  // without touching anything, w changes by at most the comfort limit per step.
+  struct Course {
+    World world;
+    std::vector<Vec2> waypoints;
+  };
+  std::vector<Course> courses(3);
+  courses[0].world.add_box({3, 1.5}, {0.4, 3.0});
+  courses[0].world.add_box({3, -2.5}, {0.4, 3.0});
+  courses[0].waypoints = {{1.5, -0.5}, {4.5, -0.5}, {7.0, 1.0}};
+  courses[1].world.add_circle({2, 0.6}, 0.3);
+  courses[1].world.add_circle({4, -0.6}, 0.3);
+  courses[1].world.add_circle({6, 0.6}, 0.3);
+  courses[1].waypoints = {{2, -0.7}, {4, 0.7}, {6, -0.7}, {8, 0}};
+  courses[2].waypoints = {{3, 3}, {0, 5}, {-3, 0}, {0, -3}};  // free space, turns up to 135 deg
+  for (const Footprint& fp : {Footprint::rectangle(), Footprint::circle(0.35)}) {
+    for (std::size_t ci = 0; ci < courses.size(); ++ci) {
+      const Course& course = courses[ci];
+      PsoPlanner pso(PsoParams{}, fp);
+      Pose2 pose(0, 0, 0);
+      Command last{};
+      std::size_t k = 0;
+      double t = 0.0, min_clearance = kInf;
+      while (t < 60.0 && k < course.waypoints.size()) {
+        if ((pose.position() - course.waypoints[k]).norm() < 0.3) {
+          ++k;
+          continue;
+        }
+        const Command c = pso.compute({pose, last}, course.waypoints[k], course.world);
+        EXPECT_LE(std::abs(c.w - last.w), 0.3 + 1e-12);
+        last = c;
+        pose = Unicycle().step(pose, c, 0.1);
+        t += 0.1;
+        if (course.world.size()) {
+          min_clearance = std::min(min_clearance, course.world.clearance(fp, pose));
+        }
+      }
+      const bool disc = fp.shape() == Footprint::Shape::Circle;
+      EXPECT_EQ(k, course.waypoints.size()) << "course " << ci << " disc " << disc;
+      EXPECT_LT(t, 40.0) << "course " << ci << " disc " << disc;
+      // The 0.05 m safety margin holds (up to the 1e-4 m contact tolerance).
+      EXPECT_GT(min_clearance, 0.0499) << "course " << ci << " disc " << disc;
+    }
+  }
+}
+
+TEST(PsoPlanner, FclBackendScoresLikeTheAnalyticOne) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PsoParams analytic_params, fcl_params;
+  fcl_params.clearance_backend = ClearanceBackend::Fcl;
+  for (const Footprint& fp : {Footprint::rectangle(), Footprint::circle(0.45)}) {
+    PsoPlanner a(analytic_params, fp), f(fcl_params, fp);
+    for (int trial = 0; trial < 10; ++trial) {
+      World w = random_world(rng, 20, 3.0, Vec2::Zero(), 1.0);
+      const PlannerState s{Pose2(0, 0, kPi * u(rng)), {0.4, 0.0}};
+      a.prepare(s, Vec2(3, 1), w);
+      f.prepare(s, Vec2(3, 1), w);
+      for (int q = 0; q < 30; ++q) {
+        const Command c{0.4 * (1 + u(rng)), 1.5 * u(rng)};
+        const PsoCandidate ea = a.evaluate(c), ef = f.evaluate(c);
+        EXPECT_EQ(ea.collision, ef.collision);
+        if (!ea.collision) {
+          EXPECT_NEAR(ea.fitness, ef.fitness, 1e-6);
+        }
+      }
+    }
+  }
+}
+
+TEST(PsoPlanner, BadParametersNameTheField) {
+  PsoParams p;
+  p.particles = 0;
+  expect_throws_with([&] { PsoPlanner{p}; }, "particles must be positive, got 0");
+  p = PsoParams{};
+  p.alpha1 = std::nan("");
+  expect_throws_with([&] { PsoPlanner{p}; }, "alpha1 must be finite, got nan");
+  p = PsoParams{};
+  p.alpha3 = -1.0;
+  expect_throws_with([&] { PsoPlanner{p}; }, "alpha3 must be non-negative, got -1");
+  p = PsoParams{};
+  p.dt = 0.0;
+  expect_throws_with([&] { PsoPlanner{p}; }, "dt must be positive, got 0");
+  p = PsoParams{};
+  p.limits.max_linear_velocity = -0.5;
+  expect_throws_with([&] { PsoPlanner{p}; }, "max_linear_velocity must be positive, got -0.5");
+  p = PsoParams{};
+  p.horizon_steps = 0;
+  expect_throws_with([&] { PsoPlanner{p}; }, "horizon_steps must be positive, got 0");
+  p = PsoParams{};
+  p.influence_distance = 0.0;
+  expect_throws_with([&] { PsoPlanner{p}; }, "influence_distance must be positive, got 0");
+  p = PsoParams{};
+  p.comfort_max_dw = std::nan("");
+  expect_throws_with([&] { PsoPlanner{p}; }, "comfort_max_dw must be positive, got nan");
+  PsoPlanner ok;
+  World w;
+  expect_throws_with([&] { ok.compute({Pose2(std::nan(""), 0, 0), {}}, Vec2(1, 0), w); },
+                     "pose must be finite, got (nan, 0, 0)");
+  expect_throws_with([&] { ok.compute({Pose2(0, 0, 0), {}}, Vec2(kInf, 0), w); },
+                     "waypoint must be finite, got (inf, 0)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Potential field
+
+TEST(PotentialFieldPlanner, FreeSpaceHeadsToTheWaypointAtConstantSpeed) {
+  World empty;
+  PotentialFieldPlanner pf(PotentialFieldParams{}, Footprint::rectangle());
+  // Way-point 0.3 rad to the left: w = 2 * 0.3; v = 0.5 (the constant speed).
+  const Command c = pf.compute({Pose2(1, 1, 0.2), {}},
+                               Vec2(1 + 3 * std::cos(0.5), 1 + 3 * std::sin(0.5)), empty);
+  EXPECT_NEAR(c.w, 2.0 * 0.3, 1e-9);
+  EXPECT_EQ(c.v, 0.5);
+  EXPECT_NEAR(pf.force().norm(), 1.0, 1e-12);
+  // Behind: w saturates at w_max.
+  const Command back = pf.compute({Pose2(0, 0, 0), {}}, Vec2(-3, 0.1), empty);
+  EXPECT_EQ(back.w, 1.5);
+  // The slow-down option scales v near the way-point.
+  PotentialFieldParams slow;
+  slow.slow_down_radius = 1.0;
+  PotentialFieldPlanner pfs(slow, Footprint::rectangle());
+  EXPECT_NEAR(pfs.compute({Pose2(0, 0, 0), {}}, Vec2(0.4, 0), empty).v, 0.5 * 0.4, 1e-12);
+}
+
+TEST(PotentialFieldPlanner, RepulsionIsKhatibsAlongTheNearestPoints) {
+  World w;
+  w.add_circle({0.0, 1.0}, 0.2);  // 0.4 m from a 0.4 m disc at the origin
+  PotentialFieldParams p;
+  PotentialFieldPlanner pf(p, Footprint::circle(0.4));
+  pf.compute({Pose2(0, 0, 0), {}}, Vec2(5, 0), w);
+  const double d = 0.4, eta = p.repulsion_gain, d0 = p.influence_distance;
+  EXPECT_NEAR(pf.repulsion().x(), 0.0, 1e-12);
+  EXPECT_NEAR(pf.repulsion().y(), -eta * (1 / d - 1 / d0) / (d * d), 1e-9);
+  EXPECT_NEAR(pf.diagnostics().clearance, 0.4, 1e-12);
+  // Beyond the influence distance nothing pushes.
+  World far;
+  far.add_circle({0.0, 2.0}, 0.2);
+  pf.compute({Pose2(0, 0, 0), {}}, Vec2(5, 0), far);
+  EXPECT_EQ(pf.repulsion().norm(), 0.0);
+}
+
+TEST(PotentialFieldPlanner, TurnsAwayFromAnObstacleAhead) {
+  World w;
+  // Ahead, a little to the left: its nearest point is off the chair's front-left corner, so the
+  // push has a rightward part (a face-on obstacle pushes straight back and turns nothing).
+  w.add_circle({1.6, 0.5}, 0.3);
+  PotentialFieldPlanner pf(PotentialFieldParams{}, Footprint::rectangle());
+  const Command c = pf.compute({Pose2(0, 0, 0), {}}, Vec2(5, 0), w);
+  EXPECT_LT(c.w, -0.1);
+  EXPECT_LT(pf.repulsion().y(), 0.0);
+  EXPECT_LT(pf.repulsion().x(), 0.0);
+}
+
+TEST(PotentialFieldPlanner, RespectsLimitsAndTheAccelerationWindow) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PotentialFieldParams p;
+  p.limits = {0.6, 1.0, 0.5, 2.0};
+  p.speed = 0.9;  // above v_max: clamped
+  PotentialFieldPlanner pf(p, Footprint::rectangle());
+  for (int trial = 0; trial < 300; ++trial) {
+    World w = random_world(rng, 10, 3.0, Vec2::Zero(), 0.5);
+    const Command last{0.3 + 0.4 * u(rng), u(rng)};
+    const Command c = pf.compute({Pose2(0, 0, kPi * u(rng)), last}, Vec2(3 * u(rng), 3 * u(rng)), w);
+    EXPECT_GE(c.v, 0.0);
+    EXPECT_LE(c.v, 0.6);
+    EXPECT_LE(std::abs(c.w), 1.0);
+    EXPECT_LE(std::abs(c.v - std::clamp(last.v, 0.0, 0.6)), 0.05 + 1e-12);
+    EXPECT_LE(std::abs(c.w - last.w), 0.2 + 1e-12);
+  }
+}
+
+TEST(PotentialFieldPlanner, BadParametersNameTheField) {
+  PotentialFieldParams p;
+  p.influence_distance = 0.0;
+  expect_throws_with([&] { PotentialFieldPlanner{p}; }, "influence_distance must be positive, got 0");
+  p = PotentialFieldParams{};
+  p.speed = -1.0;
+  expect_throws_with([&] { PotentialFieldPlanner{p}; }, "speed must be non-negative, got -1");
+  p = PotentialFieldParams{};
+  p.repulsion_gain = std::nan("");
+  expect_throws_with([&] { PotentialFieldPlanner{p}; }, "repulsion_gain must be finite, got nan");
+}
+
+// ---------------------------------------------------------------------------------------------
+// DWA
+
+TEST(DwaPlanner, FreeSpaceAcceleratesStraightAtAWaypointAhead) {
+  World empty;
+  DwaPlanner dwa(DwaParams{}, Footprint::rectangle());
+  const Command c = dwa.compute({Pose2(0, 0, 0), {0.3, 0.0}}, Vec2(5, 0), empty);
+  EXPECT_NEAR(c.v, 0.4, 1e-12);  // the top of the window: 0.3 + 1.0 m/s^2 * 0.1 s
+  EXPECT_NEAR(c.w, 0.0, 1e-12);
+  EXPECT_NEAR(dwa.window().v_min, 0.2, 1e-12);
+  EXPECT_NEAR(dwa.window().w_max, 0.3, 1e-12);
+  // A way-point to the left: turn left.
+  const Command l = dwa.compute({Pose2(0, 0, 0), {0.3, 0.0}}, Vec2(1, 3), empty);
+  EXPECT_GT(l.w, 0.1);
+}
+
+TEST(DwaPlanner, TurnsAwayFromAnObstacleAhead) {
+  World w;
+  w.add_circle({2.2, 0.45}, 0.3);  // ahead, blocking the left half of the chair's way
+  DwaPlanner dwa(DwaParams{}, Footprint::rectangle());
+  Pose2 pose(0, 0, 0);
+  Command last{0.4, 0.0};
+  double heading_min = 0.0, min_clearance = kInf;
+  for (int k = 0; k < 60; ++k) {
+    last = dwa.compute({pose, last}, Vec2(5, 0), w);
+    pose = Unicycle(dwa.params().limits).step(pose, last, 0.1);
+    heading_min = std::min(heading_min, pose.theta);
+    min_clearance = std::min(min_clearance, w.clearance(dwa.footprint(), pose));
+  }
+  EXPECT_LT(heading_min, -0.1);  // swerved right, away from the obstacle
+  EXPECT_GT(min_clearance, 0.0);
+  EXPECT_GT(pose.x, 2.5);
+}
+
+TEST(DwaPlanner, CommandsStayInTheDynamicWindow) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  DwaParams p;
+  p.v_samples = 5;
+  p.w_samples = 7;
+  DwaPlanner dwa(p, Footprint::rectangle());
+  for (int trial = 0; trial < 300; ++trial) {
+    World w = random_world(rng, 10, 3.0, Vec2::Zero(), 0.8);
+    const Command last{0.4 + 0.5 * u(rng), 1.6 * u(rng)};
+    const Command c = dwa.compute({Pose2(0, 0, kPi * u(rng)), last}, Vec2(3 * u(rng), 3 * u(rng)), w);
+    const Command prev = Unicycle(p.limits).clamp(last);
+    EXPECT_GE(c.v, 0.0);
+    EXPECT_LE(c.v, 0.8);
+    EXPECT_LE(std::abs(c.w), 1.5);
+    EXPECT_LE(std::abs(c.v - prev.v), 0.1 + 1e-12);
+    EXPECT_LE(std::abs(c.w - prev.w), 0.3 + 1e-12);
+    EXPECT_EQ(dwa.diagnostics().evaluations, 35);
+  }
+}
+
+TEST(DwaPlanner, InadmissibleEverywhereBrakes) {
+  World w;  // a wall 5 cm ahead of a chair driving at full speed: it cannot stop in time
+  const Footprint chair = Footprint::rectangle();
+  w.add_box({0.95 + 0.1, 0.0}, {0.2, 4.0});
+  DwaPlanner dwa(DwaParams{}, chair);
+  const Command c = dwa.compute({Pose2(0, 0, 0), {0.8, 0.0}}, Vec2(5, 0), w);
+  EXPECT_FALSE(dwa.diagnostics().feasible);
+  EXPECT_NEAR(c.v, 0.7, 1e-12);
+  EXPECT_EQ(c.w, 0.0);
+}
+
+TEST(DwaPlanner, BadParametersNameTheField) {
+  DwaParams p;
+  p.v_samples = 0;
+  expect_throws_with([&] { DwaPlanner{p}; }, "v_samples must be positive, got 0");
+  p = DwaParams{};
+  p.horizon = -1.0;
+  expect_throws_with([&] { DwaPlanner{p}; }, "horizon must be positive, got -1");
+  p = DwaParams{};
+  p.heading_weight = std::nan("");
+  expect_throws_with([&] { DwaPlanner{p}; }, "heading_weight must be finite, got nan");
+}
+
+TEST(LocalPlanner, AllThreeWorkThroughTheInterface) {
+  std::vector<std::unique_ptr<LocalPlanner>> planners;
+  planners.push_back(std::make_unique<PsoPlanner>(PsoParams{}, Footprint::rectangle()));
+  planners.push_back(
+      std::make_unique<PotentialFieldPlanner>(PotentialFieldParams{}, Footprint::rectangle()));
+  planners.push_back(std::make_unique<DwaPlanner>(DwaParams{}, Footprint::rectangle()));
+  const char* names[] = {"pso", "potential-field", "dwa"};
+  World w;
+  w.add_box({2, 1}, {1, 1});
+  for (std::size_t i = 0; i < planners.size(); ++i) {
+    EXPECT_EQ(planners[i]->name(), names[i]);
+    const Command c = planners[i]->compute({Pose2(0, 0, 0), {0.2, 0.0}}, Vec2(4, 0), w);
+    EXPECT_GT(c.v, 0.0) << names[i];
+    EXPECT_TRUE(planners[i]->diagnostics().feasible);
+    EXPECT_EQ(planners[i]->diagnostics().gathered, 1) << names[i];
+    planners[i]->reset();
+  }
+}

@@ -212,6 +212,32 @@ TEST(ParticleSwarm, SameSeedSameRunAndReseedRestartsTheStream) {
   EXPECT_NE(pa, pc);
 }
 
+TEST(ParticleSwarm, BoundedObjectiveGivesTheSameRunAsTheExactOne) {
+  // An objective told the particle's personal best may answer anything above it: the run is
+  // identical (same best, same fitness) to the exact objective's.
+  auto f = [](const double* x) { return std::sin(4 * x[0]) * std::cos(3 * x[1]) + 0.2 * x[0]; };
+  int lazy_answers = 0;
+  auto lazy = [&](const double* x, double bound) {
+    const double exact = f(x);
+    if (exact > bound) {
+      ++lazy_answers;
+      return bound + 1e-3 + std::abs(exact);  // some value above the bound
+    }
+    return exact;
+  };
+  for (const PsoOptions& base : {PsoOptions::paper(), PsoOptions::constriction()}) {
+    ParticleSwarm a(2, base), b(2, base);
+    const double lower[2] = {-2, -2}, upper[2] = {2, 2};
+    const PsoResult ra = a.minimize(f, lower, upper);
+    const PsoResult rb = b.minimize(lazy, lower, upper);
+    EXPECT_EQ(ra.fitness, rb.fitness);
+    EXPECT_EQ(a.best()[0], b.best()[0]);
+    EXPECT_EQ(a.best()[1], b.best()[1]);
+    EXPECT_EQ(ra.evaluations, rb.evaluations);
+  }
+  EXPECT_GT(lazy_answers, 1000);
+}
+
 TEST(ParticleSwarm, GuessesStartTheFirstParticlesClampedIntoTheBox) {
   PsoOptions o;
   o.particles = 5;

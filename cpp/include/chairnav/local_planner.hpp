@@ -1,9 +1,14 @@
 #pragma once
 /// The local planner interface: every control step, a command (v, w) that drives the chair from
-/// its pose toward the next way-point, seeing only the perceived obstacles.
+/// its pose toward the next way-point, seeing only the perceived obstacles. Also the clearance
+/// helper the three planners share.
 
+#include <limits>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "chairnav/footprint.hpp"
 #include "chairnav/geometry.hpp"
 #include "chairnav/kinematics.hpp"
 #include "chairnav/world.hpp"
@@ -18,15 +23,20 @@ struct PlannerState {
 
 /// Diagnostics of the last compute(). Fields a planner does not use stay at their defaults.
 struct PlannerDiagnostics {
-  double fitness{0.0};         ///< best objective value found (PSO: Eq. (10))
+  double fitness{0.0};         ///< best objective value found (PSO: Eq. (10), lower is better;
+                               ///< DWA: its score, higher is better; potential field: |F|)
   double distance_term{0.0};   ///< PSO: alpha1 * d_f
-  double heading_term{0.0};    ///< PSO: alpha2 * |dtheta_f|
-  double clearance_term{0.0};  ///< PSO: alpha3 / rho
-  double clearance{0.0};       ///< predicted clearance of the chosen command [m]
+  double heading_term{0.0};    ///< PSO: alpha2 * |dtheta_f|; DWA: weighted heading score
+  double clearance_term{0.0};  ///< PSO: alpha3 / rho; DWA: weighted clearance score
+  double clearance{0.0};       ///< predicted clearance of the chosen command [m] (+inf when no
+                               ///< obstacle is within the planner's range)
   int iterations{0};           ///< optimiser iterations run
   int evaluations{0};          ///< objective evaluations
   bool feasible{true};         ///< false when every candidate was predicted to collide (the
                                ///< returned command is then a stop)
+  double bearing_term{0.0};    ///< PSO option beyond the paper: bearing_weight * |bearing error|
+  double velocity_term{0.0};   ///< DWA: weighted velocity score
+  int gathered{0};             ///< obstacles gathered near the chair for this step
 };
 
 /// A local motion planner (PSO, potential field, DWA). Implementations hold their own parameters,
@@ -47,5 +57,121 @@ class LocalPlanner {
  protected:
   PlannerDiagnostics diagnostics_;
 };
+
+/// The commands a planner may return at one step: the velocity limits, Eqs. (3), (6)-(7) (v never
+/// negative), intersected with the acceleration window around the last command (|dv| <= a_max dt,
+/// |dw| <= alpha_max dt) and optional per-step comfort limits. Never empty.
+struct CommandWindow {
+  double v_min{0.0};  ///< [m/s]
+  double v_max{0.0};  ///< [m/s]
+  double w_min{0.0};  ///< [rad/s]
+  double w_max{0.0};  ///< [rad/s]
+
+  /// The window for `limits` around `last` (clamped into the velocity limits first) over a period
+  /// `dt` [s], further narrowed by the comfort limits |dv| <= max_dv [m/s], |dw| <= max_dw
+  /// [rad/s] per step (infinity = off).
+  static CommandWindow around(const UnicycleLimits& limits, const Command& last, double dt,
+                              double max_dv = std::numeric_limits<double>::infinity(),
+                              double max_dw = std::numeric_limits<double>::infinity());
+  /// `c` clamped into the window.
+  Command clamp(const Command& c) const;
+  /// True when `c` lies in the window, up to `tolerance`.
+  bool contains(const Command& c, double tolerance = 1e-12) const;
+};
+
+/// How a planner computes footprint-to-obstacle distances.
+enum class ClearanceBackend {
+  /// Closed-form exact planar distances (disc or rectangle footprint against box, disc and convex
+  /// polygon obstacles): the same value World::clearance gets from FCL (the tests check they
+  /// agree to 1e-6 m), 10-100x cheaper than FCL 0.7's signed-distance path, allocation-free.
+  Analytic,
+  /// The foundation's FCL path: ClearanceQuery (exact FCL pair queries against the gathered
+  /// obstacles) and World::distance_to. The reference; slower, and gathering allocates.
+  Fcl,
+};
+
+/// Short lower-case name: "analytic", "fcl".
+const char* to_string(ClearanceBackend backend);
+
+/// Result of a continuous collision check along an arc of constant (v, w).
+struct ArcCheck {
+  bool collision{false};  ///< the footprint comes within the margin of an obstacle
+  double time{0.0};       ///< first time of contact [s] (the arc's duration when free)
+  int queries{0};         ///< clearance queries spent
+  /// Smallest clearance seen at the poses the check visited [m] (the start included); +inf when
+  /// none was below the query caps (see check_arc's `track_cap`).
+  double min_clearance{std::numeric_limits<double>::infinity()};
+};
+
+/// Clearance of one footprint against the obstacles near the chair, for the many poses a planner
+/// tries within one control step. `gather()` selects once per step the obstacles whose bounding
+/// box overlaps the region the chair can reach (a linear bounding-box scan, sorted by distance to
+/// the chair so that queries can stop at the first obstacle that provably cannot be nearer);
+/// the queries then run exact distances against those only. With the Analytic backend nothing is
+/// allocated after the gathered set has reached its largest size.
+class LocalClearance {
+ public:
+  explicit LocalClearance(const Footprint& footprint,
+                          ClearanceBackend backend = ClearanceBackend::Analytic);
+  ~LocalClearance();
+  LocalClearance(LocalClearance&&) noexcept;
+  LocalClearance& operator=(LocalClearance&&) noexcept;
+  LocalClearance(const LocalClearance&) = delete;
+  LocalClearance& operator=(const LocalClearance&) = delete;
+
+  const Footprint& footprint() const { return footprint_; }
+  ClearanceBackend backend() const { return backend_; }
+
+  /// Selects every obstacle of `world` (known or not: the planner's world is the perceived one)
+  /// whose bounding box overlaps `region` [m]; `anchor` [m] (the chair's position) orders them.
+  /// An infinite region takes every obstacle. The world must outlive the following queries.
+  void gather(const World& world, const Aabb2& region, const Vec2& anchor);
+  /// Number of obstacles gathered.
+  std::size_t gathered() const;
+  /// World index of the k-th gathered obstacle (nearest first).
+  int obstacle_index(std::size_t k) const;
+
+  /// Distance [m] from the footprint at `pose` to the nearest gathered obstacle; <= 0 on contact
+  /// (minus the penetration depth); +infinity when none is nearer than `cap` [m].
+  double clearance(const Pose2& pose,
+                   double cap = std::numeric_limits<double>::infinity()) const;
+  /// Exact distance and nearest points from the footprint at `pose` to the k-th gathered obstacle.
+  DistanceResult distance_to(std::size_t k, const Pose2& pose) const;
+
+  /// Continuous collision check of the footprint moving from `start` along the exact arc of
+  /// constant (v, w) [m/s, rad/s] for `duration` [s], by conservative advancement (after three
+  /// probes along the arc, which catch most collisions in one query): with clearance
+  /// d at time t, no footprint point can move more than (|v| + R |w|) s in s seconds (R: the
+  /// footprint's bounding radius about the reference point), so nothing can be hit before
+  /// t + (d - margin) / (|v| + R |w|). Exact up to 1 mm; an arc that needs more than
+  /// `max_queries` steps (it skims an obstacle for its whole length) counts as a collision.
+  /// `start_clearance`: the clearance at `start` when known (NaN: computed); the part of the arc
+  /// after `free_after` [s] is known free (e.g. from the end pose's clearance). Queries are capped
+  /// at what the rest of the sweep can reach, but at least at `track_cap` [m], so that
+  /// `min_clearance` reports clearances up to that value.
+  ArcCheck check_arc(const Pose2& start, double v, double w, double duration, double margin,
+                     double start_clearance = std::numeric_limits<double>::quiet_NaN(),
+                     double free_after = std::numeric_limits<double>::infinity(),
+                     int max_queries = 64, double track_cap = 0.0) const;
+
+ private:
+  struct Impl;
+  Footprint footprint_;
+  ClearanceBackend backend_;
+  std::unique_ptr<Impl> impl_;
+};
+
+namespace detail {
+/// A region [m] around `center` with half-width `radius` (any region when radius is infinite).
+Aabb2 square_region(const Vec2& center, double radius);
+/// Clearance margin actually used when the chair is already `current_clearance` [m] from an
+/// obstacle: `margin`, shrunk so that the current pose itself stays admissible (the chair can
+/// always move away instead of freezing).
+double effective_margin(double margin, double current_clearance);
+/// Positive, or +infinity for "off"; NaN and non-positive values throw InvalidArgument.
+void require_positive_or_inf(double value, const char* name);
+/// Throws InvalidArgument("<name> must be positive, got <value>") unless value > 0.
+void require_count(int value, const char* name);
+}  // namespace detail
 
 }  // namespace chairnav

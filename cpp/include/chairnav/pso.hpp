@@ -71,8 +71,12 @@ struct PsoResult {
   bool converged{false};    ///< the early stop ended the run
 };
 
-/// A non-owning reference to a callable `double(const double* x)` (x has `dimension` entries).
-/// Unlike std::function it never allocates; the callable must outlive the call it is passed to.
+/// A non-owning reference to the objective: a callable `double(const double* x)`, or
+/// `double(const double* x, double bound)` for an objective that can save work: it must return
+/// the exact value whenever that value is <= `bound`, and otherwise may return any value > bound
+/// (e.g. a cheap lower bound). The swarm passes the particle's personal best, so the result of a
+/// run is the same as with the exact objective. Unlike std::function it never allocates; the
+/// callable must outlive the call it is passed to.
 class ObjectiveRef {
  public:
   using Function = double (*)(const double*);
@@ -89,21 +93,31 @@ class ObjectiveRef {
     }
   }
 
-  double operator()(const double* x) const { return call_(*this, x); }
+  /// The objective at `x`; exact when <= bound (see the class comment).
+  double operator()(const double* x,
+                    double bound = std::numeric_limits<double>::infinity()) const {
+    return call_(*this, x, bound);
+  }
 
  private:
   template <class F>
-  static double invoke(const ObjectiveRef& self, const double* x) {
-    return (*static_cast<F*>(self.object_))(x);
+  static double invoke(const ObjectiveRef& self, const double* x, double bound) {
+    F& f = *static_cast<F*>(self.object_);
+    if constexpr (std::is_invocable_v<F&, const double*, double>) {
+      return f(x, bound);
+    } else {
+      (void)bound;
+      return f(x);
+    }
   }
-  static double invoke_function(const ObjectiveRef& self, const double* x) {
+  static double invoke_function(const ObjectiveRef& self, const double* x, double) {
     return self.function_(x);
   }
   union {
     void* object_;
     Function function_;
   };
-  double (*call_)(const ObjectiveRef&, const double*);
+  double (*call_)(const ObjectiveRef&, const double*, double);
 };
 
 /// The swarm: buffers for `particles` x `dimension` positions, velocities and personal bests,

@@ -1,0 +1,185 @@
+#pragma once
+/// The paper's motion planner (Section 3): every control step a particle swarm searches the
+/// command (v, w) whose predicted pose minimises the fitness of Eq. (10).
+///
+/// Fitness, Eq. (10):  f = alpha1 d_f + alpha2 |dtheta_f| + alpha3 / rho, with
+///  - the predicted pose by Eq. (8) (Euler, one period dt) or, as an option, over a horizon of
+///    several periods with the command held constant;
+///  - d_f = (x' - x_w)^2 + (y' - y_w)^2 [m^2] and dtheta_f = theta' - theta = w T [rad], Eq. (9),
+///    T the prediction time (dt for the paper);
+///  - rho [m]: the paper writes "distance from the current position of the wheelchair to the
+///    nearest obstacle", which would be the same for every particle and so could not steer; we
+///    use the clearance of the chair's footprint at the *predicted* pose (the exact
+///    footprint-to-obstacle distance World::clearance computes with FCL, against the perceived
+///    obstacles). A predicted collision (rho <= safety_margin) has infinite fitness.
+///
+/// Note on the paper's exact formula: with Eq. (8) over one period the predicted position does
+/// not depend on w at all, so d_f cannot turn the chair toward a way-point and |dtheta_f| always
+/// prefers w = 0; only the clearance of a non-circular footprint depends on the heading. The
+/// paper preset reproduces that faithfully. The default adds, each as its own parameter: a
+/// prediction horizon (so the turn rate moves the predicted position), the exact arc, a bearing
+/// term toward the way-point, a saturated clearance term, a continuous collision check along the
+/// arc, a warm start, a braking candidate and comfort limits. See PsoParams.
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+#include "chairnav/footprint.hpp"
+#include "chairnav/kinematics.hpp"
+#include "chairnav/local_planner.hpp"
+#include "chairnav/pso.hpp"
+
+namespace chairnav {
+
+/// Parameters of PsoPlanner. The defaults are the improved planner (our choices where the paper
+/// is open, and the options beyond it switched on); `PsoParams::paper()` is the paper's planner
+/// exactly, with the same weights. Units: the three terms of Eq. (10) have different units
+/// (m^2, rad, 1/m), so the weights carry the inverse units and scale them to comparable sizes:
+/// at the defaults, 0.5 m^2 of d_f ~ 1 rad of bearing error ~ 4 rad of heading change ~ the
+/// clearance term 0.1 m from an obstacle. The defaults were chosen on closed-loop runs (gap in a
+/// wall, L-shaped corridor of small boxes, slalom, free tour, narrow corridor): the chair reaches
+/// way-points with an acceptance radius of 0.3 m, ramps w by at most comfort_max_dw per step and
+/// keeps the safety margin. A larger alpha3 keeps it farther from obstacles but holds it back from
+/// way-points next to them (near a way-point d_f's pull, 2 alpha1 D, is weak).
+struct PsoParams {
+  // --- control period and limits --------------------------------------------------------------
+  /// Control period dT of Eq. (8) [s]. The paper leaves it open; 0.1 s (10 Hz) is a common
+  /// wheelchair control rate and what the navigator steps with.
+  double dt{0.1};
+  /// v_max, w_max of Eqs. (3), (6)-(7) and the acceleration limits (off by default). Every
+  /// returned command lies in [0, v_max] x [-w_max, w_max] and within the acceleration window.
+  UnicycleLimits limits{};
+
+  // --- the swarm, Eqs. (4)-(7) ----------------------------------------------------------------
+  int particles{100};  ///< N, the paper's 100
+  int iterations{30};  ///< swarm evaluations per control step (particles x iterations fitness calls)
+  /// Velocity update. Default: constriction (Clerc & Kennedy 2002), which converges; the paper's
+  /// rule (no inertia) is PsoVariant::Paper.
+  PsoVariant variant{PsoVariant::Constriction};
+  double inertia{0.7298};   ///< w of the Inertia variant
+  double cognitive{2.05};   ///< c1 of Eq. (4)
+  double social{2.05};      ///< c2 of Eq. (4)
+  double max_velocity_fraction{1.0};  ///< particle velocity clamp, fraction of the search box (inf = off)
+  int early_stop_patience{0};         ///< stop after this many non-improving iterations (0 = off)
+  double early_stop_tolerance{1e-9};  ///< improvement that still counts
+  std::uint64_t seed{0};              ///< the swarm's random stream; reset() restarts it
+
+  // --- the fitness, Eq. (10) ------------------------------------------------------------------
+  /// alpha1, weight of d_f [1/m^2]. The paper gives no values for alpha1..alpha3; ours make d_f of
+  /// the order of the other terms for way-points a few metres away.
+  double alpha1{2.0};
+  double alpha2{0.25};  ///< alpha2, weight of |dtheta_f| [1/rad]: smoothness (less turning)
+  double alpha3{0.1};   ///< alpha3, weight of 1/rho [m]: safety
+
+  // --- options beyond the paper (paper() turns every one off) -------------------------------
+  /// Prediction horizon in control periods, the command held constant (paper: 1, i.e. Eq. (8)).
+  /// With one period the turn rate barely moves the predicted position (see the file comment);
+  /// 15 periods (1.5 s, 1.2 m at v_max) did best in the closed-loop runs (10: stuck at obstacles
+  /// a longer look-ahead steers around; 20: slower).
+  int horizon_steps{15};
+  /// Integration of the prediction: the paper's Euler step, Eq. (8), applied horizon_steps times,
+  /// or the exact arc of constant (v, w) (what Unicycle::step does by default).
+  Integration integration{Integration::ExactArc};
+  /// Check collisions continuously along the predicted motion (conservative advancement, see
+  /// LocalClearance::check_arc), not only at its end (paper: the end pose only). The check follows
+  /// the exact arc of the held command, also when the prediction integrates with Euler.
+  bool check_arc{true};
+  /// Influence distance d_i [m]: with a finite value the clearance term is saturated,
+  /// alpha3 (1/rho - 1/d_i) for rho < d_i and 0 beyond, so far obstacles cost nothing and only
+  /// obstacles within reach + d_i are gathered. Infinity: the paper's alpha3 / rho against every
+  /// obstacle of the world.
+  double influence_distance{1.0};
+  /// Predicted clearance at or below which a command counts as colliding [m] (paper: 0). Shrinks
+  /// automatically when the chair is already closer, so it can always move away.
+  double safety_margin{0.05};
+  /// Weight of the bearing error [1/rad] (not in the paper; 0 turns it off): |angle from the
+  /// chair's position to the way-point - predicted heading|. Without it a way-point beside or
+  /// behind the chair is never turned to: standing still minimises Eq. (10) there.
+  double bearing_weight{1.0};
+  /// Warm start: one particle starts at the last command (the swarm's previous answer).
+  bool warm_start{true};
+  /// One particle starts at the strongest braking command of the window (v as low as allowed,
+  /// w as near 0 as allowed): a collision-free candidate whenever the current pose is free.
+  bool brake_candidate{true};
+  /// Comfort limits per control step [m/s] and [rad/s] (infinity = off): |v - v_last| and
+  /// |w - w_last|, on top of the acceleration limits. When no command inside them is safe, the
+  /// planner brakes with the acceleration limits alone.
+  double comfort_max_dv{std::numeric_limits<double>::infinity()};
+  double comfort_max_dw{0.3};  ///< [rad/s] per step (3 rad/s^2 at dt = 0.1 s)
+  /// Distance computation: closed-form (default) or the foundation's FCL ClearanceQuery.
+  ClearanceBackend clearance_backend{ClearanceBackend::Analytic};
+
+  /// The paper's planner exactly: Eq. (4) without inertia (c1 = c2 = 1), Eq. (8) one Euler
+  /// period, Eq. (10) with alpha3 / rho against every obstacle, no option beyond the paper;
+  /// 100 particles, 30 iterations, dt 0.1 s, the default weights.
+  static PsoParams paper();
+  /// The optimiser settings (particles, iterations, variant, coefficients, early stop, seed).
+  PsoOptions swarm_options() const;
+  /// Throws InvalidArgument naming the first bad field.
+  void validate() const;
+};
+
+/// One candidate command scored by Eq. (10) (and the options).
+struct PsoCandidate {
+  double fitness{std::numeric_limits<double>::infinity()};  ///< Eq. (10) + bearing term
+  double distance_term{0.0};   ///< alpha1 d_f
+  double heading_term{0.0};    ///< alpha2 |dtheta_f|
+  double clearance_term{0.0};  ///< alpha3 / rho (or its saturated form)
+  double bearing_term{0.0};    ///< bearing_weight |bearing error|
+  double clearance{std::numeric_limits<double>::infinity()};  ///< rho at the predicted pose [m]
+  bool collision{false};       ///< predicted collision (end pose or along the arc)
+  Pose2 predicted;             ///< predicted pose after the horizon
+};
+
+/// The paper's PSO motion planner (Section 3, Eqs. (4)-(10)). Allocates nothing per compute()
+/// after construction with the Analytic clearance backend (unless more obstacles are gathered
+/// than ever before).
+class PsoPlanner : public LocalPlanner {
+ public:
+  /// Throws InvalidArgument for bad parameters.
+  explicit PsoPlanner(const PsoParams& params = {},
+                      const Footprint& footprint = Footprint::rectangle());
+
+  /// One control step: gathers the obstacles the chair can reach within the horizon (plus the
+  /// influence distance), runs the swarm over the command window, and returns the best command;
+  /// a braking command (diagnostics().feasible == false) when every candidate collides.
+  Command compute(const PlannerState& state, const Vec2& waypoint, const World& world) override;
+  /// Restarts the random stream from the seed.
+  void reset() override;
+  std::string name() const override { return "pso"; }
+
+  const PsoParams& params() const { return params_; }
+  const Footprint& footprint() const { return clearance_.footprint(); }
+
+  /// Sets up a step without optimising: the command window and the gathered obstacles, as
+  /// compute() does first. Then evaluate() scores any command (e.g. for a grid-search reference).
+  void prepare(const PlannerState& state, const Vec2& waypoint, const World& world);
+  /// The command window of the last prepare() / compute().
+  const CommandWindow& window() const { return window_; }
+  /// Eq. (10) for `command` at the state of the last prepare() / compute().
+  PsoCandidate evaluate(const Command& command) const;
+
+ private:
+  double prediction_time() const { return params_.dt * params_.horizon_steps; }
+  // evaluate(), exact when the fitness is <= bound; above it may stop at a lower bound > bound.
+  PsoCandidate evaluate_below(const Command& command, double bound) const;
+  // Clearance queries one arc check may spend: an arc skimming an obstacle for the whole horizon
+  // within ~(v + R w) T / budget of the margin counts as colliding (a few centimetres).
+  static constexpr int kArcQueryBudget = 64;
+
+  PsoParams params_;
+  Unicycle unicycle_;
+  LocalClearance clearance_;
+  ParticleSwarm swarm_;
+  // Context of the current step.
+  Pose2 pose_;
+  Vec2 waypoint_{0.0, 0.0};
+  double bearing_{0.0};        // from the chair's position to the way-point [rad]
+  bool has_bearing_{false};
+  double start_clearance_{0.0};
+  double margin_{0.0};
+  CommandWindow window_;
+};
+
+}  // namespace chairnav

@@ -139,7 +139,8 @@ blocked : bool or array_like of bool, shape (N,)
       .def_property_readonly("queue_size", &DStarLite::queue_size,
                              "Vertices in the priority queue now.")
       .def_property_readonly("memory_bytes", &DStarLite::memory_bytes,
-                             "Bytes of search state: g, rhs, the queue's index and entries.")
+                             "Bytes of search state: g and rhs (16 per cell) and the queue's "
+                             "entries (24 each).")
       .def("__copy__", [](const DStarLite& p) { return DStarLite(p); })
       .def("__deepcopy__", [](const DStarLite& p, const py::dict&) { return DStarLite(p); },
            py::arg("memo"))

@@ -1,36 +1,20 @@
-// Plain A* with the rules of grid_moves.hpp: the reference D* Lite is tested against.
+// Plain A* with the rules of grid_moves.hpp: the reference D* Lite is tested against. Its open
+// list is a radix heap (keys are exact integers and monotone under the consistent octile
+// heuristic); equal f values come out last-in first-out, i.e. deepest first, which keeps A* from
+// expanding whole plateaus of equally good cells.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "chairnav/dstar_lite.hpp"
 #include "chairnav/grid_moves.hpp"
+#include "chairnav/padded_grid.hpp"
+#include "chairnav/search_queues.hpp"
 
 namespace chairnav {
 
 using detail::Cost;
 using detail::kInfinity;
-
-namespace {
-
-struct OpenEntry {
-  Cost f;
-  Cost g;
-  int v;
-};
-
-// std heaps keep the "largest" on top, so this orders by "worse". Among equal f the entry with the
-// larger g (nearer the goal) wins: with the many exact ties of an 8-connected grid this keeps A*
-// from expanding whole plateaus of equally good cells.
-struct Worse {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.v > b.v;
-  }
-};
-
-}  // namespace
 
 GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
   detail::check_free_endpoint(grid, start, "start");
@@ -41,49 +25,74 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
     out.cost = 0.0;
     return out;
   }
-  const int rows = grid.rows();
-  const int cols = grid.cols();
-  const std::uint8_t* blocked = grid.cells().data();
-  const std::size_t n = grid.size();
-  std::vector<Cost> g(n, kInfinity);
-  std::vector<std::int32_t> parent(n, -1);
-  std::vector<std::uint8_t> closed(n, 0);
-  std::vector<OpenEntry> open;
-  open.reserve(1024);
+  detail::PaddedGrid pg(grid);
+  const detail::MoveTable& moves = pg.moves();
+  const int width = pg.width();
+  // One byte per vertex holds everything but g, so the move loop reads two arrays: bit 0 blocked
+  // (the grid's flag), bit 1 closed, and above them the move (0..7) that reached the vertex, for
+  // the way back.
+  constexpr std::uint8_t kBlocked = 1;
+  constexpr std::uint8_t kClosed = 2;
+  constexpr int kMoveShift = 2;
+  std::uint8_t* state = pg.mutable_data();
+  // Filled with infinity: one `cand < g` test then also rejects closed vertices, which measured
+  // faster than skipping the fill and testing reached/closed bits per neighbour.
+  std::vector<Cost> g(pg.size(), kInfinity);
+  detail::RadixHeap open;
 
-  const int s = grid.index(start);
-  const int t = grid.index(goal);
+  const int s = pg.id(start);
+  const int t = pg.id(goal);
   g[s] = 0;
-  open.push_back({detail::octile(start.row, start.col, goal.row, goal.col), 0, s});
+  // Each entry carries its vertex's row, sparing a division per pop.
+  open.push(static_cast<std::uint64_t>(detail::octile(start.row, start.col, goal.row, goal.col)), s,
+            start.row);
   std::size_t expanded = 0;
   bool found = false;
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), Worse{});
-    const OpenEntry top = open.back();
-    open.pop_back();
-    // Lazy deletion: skip entries superseded by a cheaper push or already closed.
-    if (closed[top.v] || top.g != g[top.v]) continue;
-    if (top.v == t) {
+    const detail::RadixHeap::Entry top = open.pop();
+    const int u = top.v;
+    // Lazy deletion: a vertex pushed again with a lower cost leaves an older entry behind, which
+    // comes out after the vertex is closed.
+    if (state[u] & kClosed) continue;
+    if (u == t) {
       found = true;
       break;
     }
-    closed[top.v] = 1;
+    state[u] |= kClosed;
     ++expanded;
-    const int r = top.v / cols;
-    const int c = top.v - r * cols;
-    detail::for_each_move(blocked, rows, cols, r, c, [&](int w, int wr, int wc, Cost step) {
-      const Cost cand = top.g + step;
-      if (cand < g[w]) {
-        g[w] = cand;
-        parent[w] = top.v;
-        open.push_back({cand + detail::octile(wr, wc, goal.row, goal.col), cand, w});
-        std::push_heap(open.begin(), open.end(), Worse{});
-      }
-    });
+    const int r = top.tag;
+    const int c = u - (r + 1) * width - 1;
+    const Cost gu = g[u];
+    auto relax = [&](int k, int wr, int wc) {
+      const int w = u + moves.offset[k];
+      const Cost cand = gu + moves.cost[k];
+      // Also rejects closed vertices: their cost is already optimal (consistent heuristic).
+      if (cand >= g[w]) return;
+      g[w] = cand;
+      state[w] = static_cast<std::uint8_t>(k << kMoveShift);
+      const Cost f = cand + detail::octile(wr, wc, goal.row, goal.col);
+      open.push(static_cast<std::uint64_t>(f), w, wr);
+    };
+    // Unrolled in for_each_move's order; a diagonal needs both orthogonal cells beside it free.
+    const bool n = !(state[u - width] & kBlocked);
+    const bool so = !(state[u + width] & kBlocked);
+    const bool we = !(state[u - 1] & kBlocked);
+    const bool ea = !(state[u + 1] & kBlocked);
+    if (n) relax(0, r - 1, c);
+    if (so) relax(1, r + 1, c);
+    if (we) relax(2, r, c - 1);
+    if (ea) relax(3, r, c + 1);
+    if (n && we && !(state[u - width - 1] & kBlocked)) relax(4, r - 1, c - 1);
+    if (n && ea && !(state[u - width + 1] & kBlocked)) relax(5, r - 1, c + 1);
+    if (so && we && !(state[u + width - 1] & kBlocked)) relax(6, r + 1, c - 1);
+    if (so && ea && !(state[u + width + 1] & kBlocked)) relax(7, r + 1, c + 1);
   }
   out.expanded = expanded;
   if (!found) return out;
-  for (int v = t; v != -1; v = parent[v]) out.path.push_back(grid.cell_of_index(v));
+  for (int v = t;; v -= moves.offset[state[v] >> kMoveShift]) {
+    out.path.push_back(pg.cell(v));
+    if (v == s) break;
+  }
   std::reverse(out.path.begin(), out.path.end());
   out.cost = detail::path_length_cells(out.path);
   return out;

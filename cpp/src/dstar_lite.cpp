@@ -8,7 +8,8 @@
 
 #include "chairnav/errors.hpp"
 #include "chairnav/grid_moves.hpp"
-#include "chairnav/indexed_heap.hpp"
+#include "chairnav/padded_grid.hpp"
+#include "chairnav/search_queues.hpp"
 
 namespace chairnav {
 
@@ -17,15 +18,24 @@ using detail::HeapKey;
 using detail::kInfinity;
 
 struct DStarLite::Impl {
-  OccupancyGrid grid;
+  OccupancyGrid grid;    // the caller's view, kept current
+  detail::PaddedGrid pg;  // the same flags with a blocked border: the search's view
   Cell start;
   Cell goal;
-  int rows;
-  int cols;
-  int goal_index;
-  std::vector<Cost> g;    // current estimate of the cost to the goal
-  std::vector<Cost> rhs;  // one-step look-ahead: min over successors of c + g
-  detail::IndexedHeap queue;
+  int width;  // padded row length; vertex ids index the padded grid
+  int goal_id;
+  // g: the current estimate of the cost to the goal; rhs: the one-step look-ahead, min over
+  // successors of c + g. Side by side, since the search reads them together.
+  struct Node {
+    Cost g;
+    Cost rhs;
+  };
+  std::vector<Node> node;
+  // U, with stale-entry skipping: every UpdateVertex pushes the vertex's current key, and an entry
+  // is outdated once its vertex is consistent or min(g, rhs) moved on from its k2. Each entry's
+  // tag is its vertex's row, sparing divisions.
+  detail::KeyQueue queue;
+  std::size_t compact_at{kMinCompact};  // queue size that triggers dropping outdated entries
   Cost km{0};  // key modifier: sum of h(previous start, new start) over the chair's moves
   std::vector<int> touched;  // update_cells scratch, kept to avoid allocating per call
   std::size_t expanded{0};
@@ -35,82 +45,111 @@ struct DStarLite::Impl {
 
   Impl(OccupancyGrid grid_in, const Cell& s, const Cell& t)
       : grid(std::move(grid_in)),
+        pg(grid),
         start(s),
         goal(t),
-        rows(grid.rows()),
-        cols(grid.cols()),
-        goal_index(grid.index(t)),
-        g(grid.size(), kInfinity),
-        rhs(grid.size(), kInfinity),
-        queue(grid.size()) {
+        width(pg.width()),
+        goal_id(pg.id(t)),
+        node(pg.size(), Node{kInfinity, kInfinity}) {
     // Initialize() of Fig. 4.
-    rhs[goal_index] = 0;
-    queue.push(goal_index, {h(goal.row, goal.col), 0});
+    node[goal_id].rhs = 0;
+    queue.push({h(goal.row, goal.col), 0}, goal_id, goal.row);
   }
 
-  const std::uint8_t* blocked() const { return grid.cells().data(); }
+  static constexpr std::size_t kMinCompact = 4096;
 
   Cost h(int r, int c) const { return detail::octile(start.row, start.col, r, c); }
 
   // CalculateKey(s) = [min(g, rhs) + h(start, s) + km; min(g, rhs)].
   HeapKey key(int v, int r, int c) const {
-    const Cost m = std::min(g[v], rhs[v]);
+    const Cost m = std::min(node[v].g, node[v].rhs);
     if (m >= kInfinity) return {kInfinity, kInfinity};
     return {m + h(r, c) + km, m};
   }
 
+  // An entry still stands for its vertex in U. (Of two live-looking entries for one vertex the
+  // one with the lower key surfaces first; once the vertex is processed the other is outdated.)
+  bool live(const detail::KeyQueue::Entry& e) const {
+    return node[e.v].g != node[e.v].rhs && e.key.k2 == std::min(node[e.v].g, node[e.v].rhs);
+  }
+
+  // UpdateVertex(v): a consistent vertex simply leaves its entries to go stale.
   void update_vertex(int v, int r, int c) {
-    if (g[v] != rhs[v]) {
-      queue.push_or_update(v, key(v, r, c));
-    } else if (queue.contains(v)) {
-      queue.remove(v);
+    if (node[v].g == node[v].rhs) return;
+    queue.push(key(v, r, c), v, r);
+    if (queue.size() >= compact_at) {
+      queue.compact([this](const detail::KeyQueue::Entry& e) { return live(e); });
+      compact_at = std::max(kMinCompact, 2 * queue.size());
     }
   }
 
+  // Calls f(w, row, col, cost) for each legal move out of vertex u = (r, c): unrolled, in the
+  // order of detail::for_each_move; a diagonal needs both orthogonal cells beside it free. The
+  // moves are symmetric, so these are u's successors and its predecessors alike.
+  template <class F>
+  [[gnu::always_inline]] inline void for_moves(int u, int r, int c, F&& f) const {
+    const std::uint8_t* b = pg.data();
+    if (b[u]) return;
+    const int w = width;
+    const bool n = !b[u - w];
+    const bool s = !b[u + w];
+    const bool we = !b[u - 1];
+    const bool e = !b[u + 1];
+    if (n) f(u - w, r - 1, c, detail::kOrthogonal);
+    if (s) f(u + w, r + 1, c, detail::kOrthogonal);
+    if (we) f(u - 1, r, c - 1, detail::kOrthogonal);
+    if (e) f(u + 1, r, c + 1, detail::kOrthogonal);
+    if (n && we && !b[u - w - 1]) f(u - w - 1, r - 1, c - 1, detail::kDiagonal);
+    if (n && e && !b[u - w + 1]) f(u - w + 1, r - 1, c + 1, detail::kDiagonal);
+    if (s && we && !b[u + w - 1]) f(u + w - 1, r + 1, c - 1, detail::kDiagonal);
+    if (s && e && !b[u + w + 1]) f(u + w + 1, r + 1, c + 1, detail::kDiagonal);
+  }
+
   // min over successors s' of c(v, s') + g(s'); infinity for a blocked cell (it has no edges).
-  Cost best_successor(int r, int c) const {
+  Cost best_successor(int v, int r, int c) const {
     Cost best = kInfinity;
-    detail::for_each_move(blocked(), rows, cols, r, c, [&](int w, int, int, Cost step) {
-      if (g[w] < kInfinity) best = std::min(best, g[w] + step);
+    for_moves(v, r, c, [&](int w, int, int, Cost step) {
+      if (node[w].g < kInfinity) best = std::min(best, node[w].g + step);
     });
     return best;
   }
 
   void compute_shortest_path() {
-    const int s = grid.index(start);
-    while (!queue.empty()) {
-      const HeapKey start_key = key(s, start.row, start.col);
-      if (!(queue.top_key() < start_key) && !(rhs[s] > g[s])) break;
-      const int u = queue.top();
-      const int ur = u / cols;
-      const int uc = u - ur * cols;
-      const HeapKey k_old = queue.top_key();
+    const int s = pg.id(start);
+    for (;;) {
+      while (!queue.empty() && !live(queue.top())) queue.pop();
+      if (queue.empty()) break;
+      const detail::KeyQueue::Entry top = queue.top();  // a copy: pushes below may reallocate
+      if (!(top.key < key(s, start.row, start.col)) && !(node[s].rhs > node[s].g)) break;
+      const int u = top.v;
+      const int ur = top.tag;
+      const int uc = u - (ur + 1) * width - 1;
       const HeapKey k_new = key(u, ur, uc);
-      if (k_old < k_new) {
+      queue.pop();
+      if (top.key < k_new) {
         // The key was computed for an earlier start: re-queue with the current one.
-        queue.update(u, k_new);
+        queue.push(k_new, u, ur);
         continue;
       }
       ++expanded;
-      if (g[u] > rhs[u]) {
+      if (node[u].g > node[u].rhs) {
         // Over-consistent: u's cost is final; relax its predecessors.
-        g[u] = rhs[u];
-        queue.remove(u);
-        const Cost gu = g[u];
-        detail::for_each_move(blocked(), rows, cols, ur, uc, [&](int p, int pr, int pc, Cost step) {
-          if (p != goal_index && gu + step < rhs[p]) {
-            rhs[p] = gu + step;
+        node[u].g = node[u].rhs;
+        const Cost gu = node[u].g;
+        for_moves(u, ur, uc, [&](int p, int pr, int pc, Cost step) {
+          if (gu + step < node[p].rhs && p != goal_id) {
+            node[p].rhs = gu + step;
             update_vertex(p, pr, pc);
           }
         });
       } else {
         // Under-consistent: u's old cost was too low; every predecessor that relied on it
         // recomputes its look-ahead.
-        const Cost g_old = g[u];
-        g[u] = kInfinity;
-        detail::for_each_move(blocked(), rows, cols, ur, uc, [&](int p, int pr, int pc, Cost step) {
-          if (p != goal_index && rhs[p] == g_old + step) {
-            rhs[p] = best_successor(pr, pc);
+        const Cost g_old = node[u].g;
+        node[u].g = kInfinity;
+        for_moves(u, ur, uc, [&](int p, int pr, int pc, Cost step) {
+          if (node[p].rhs == g_old + step && p != goal_id) {
+            node[p].rhs = best_successor(p, pr, pc);
             update_vertex(p, pr, pc);
           }
         });
@@ -124,18 +163,18 @@ struct DStarLite::Impl {
   // successors it keeps the previous step's direction: fewer turns, fewer way-points.
   std::vector<Cell> extract_path() const {
     std::vector<Cell> path{start};
-    int v = grid.index(start);
+    int v = pg.id(start);
     int r = start.row;
     int c = start.col;
     int dr = 0;
     int dc = 0;
     const std::size_t limit = grid.size();
-    while (v != goal_index) {
+    while (v != goal_id) {
       Cost best = kInfinity;
       int bv = -1, br = 0, bc = 0;
-      detail::for_each_move(blocked(), rows, cols, r, c, [&](int w, int wr, int wc, Cost step) {
-        if (g[w] >= kInfinity) return;
-        const Cost cand = g[w] + step;
+      for_moves(v, r, c, [&](int w, int wr, int wc, Cost step) {
+        if (node[w].g >= kInfinity) return;
+        const Cost cand = node[w].g + step;
         if (cand < best || (cand == best && wr - r == dr && wc - c == dc)) {
           best = cand;
           bv = w;
@@ -160,42 +199,41 @@ struct DStarLite::Impl {
     ++plans;
     expanded = 0;
     cost = std::numeric_limits<double>::infinity();
-    const int s = grid.index(start);
     // A blocked start or goal has no edges: no path, and nothing to search. The queue keeps the
     // pending changes for when it is freed.
-    if (blocked()[s] || blocked()[goal_index]) return {};
+    if (pg.blocked(pg.id(start)) || pg.blocked(goal_id)) return {};
     compute_shortest_path();
     total_expanded += expanded;
-    if (rhs[s] >= kInfinity) return {};
+    if (node[pg.id(start)].rhs >= kInfinity) return {};
     std::vector<Cell> path = extract_path();
     cost = detail::path_length_cells(path);
     return path;
   }
 
   void set_cell(const Cell& cell, bool value) {
-    const int i = grid.index(cell);
-    const std::uint8_t flag = value ? 1 : 0;
-    if (grid.cells()[i] == flag) return;
-    grid.cells()[i] = flag;
+    const int v = pg.id(cell);
+    if (pg.blocked(v) == value) return;
+    pg.set(v, value);
+    grid.cells()[grid.index(cell)] = value ? 1 : 0;
     // The cell's own edges and the diagonals between its orthogonal neighbours change, so the
-    // cell and its 8 neighbours are the vertices whose outgoing edge costs changed.
+    // cell and its 8 neighbours are the vertices whose outgoing edge costs changed (border
+    // vertices among them are skipped in repair_touched).
     for (int dr = -1; dr <= 1; ++dr) {
-      for (int dc = -1; dc <= 1; ++dc) {
-        const int r = cell.row + dr;
-        const int c = cell.col + dc;
-        if (r >= 0 && r < rows && c >= 0 && c < cols) touched.push_back(r * cols + c);
-      }
+      for (int dc = -1; dc <= 1; ++dc) touched.push_back(v + dr * width + dc);
     }
   }
 
   void repair_touched() {
     std::sort(touched.begin(), touched.end());
     touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+    const int rows = grid.rows();
+    const int cols = grid.cols();
     for (const int v : touched) {
-      if (v == goal_index) continue;
-      const int r = v / cols;
-      const int c = v - r * cols;
-      rhs[v] = best_successor(r, c);
+      if (v == goal_id) continue;
+      const int r = v / width - 1;
+      const int c = v - (r + 1) * width - 1;
+      if (r < 0 || r >= rows || c < 0 || c >= cols) continue;  // the border
+      node[v].rhs = best_successor(v, r, c);
       update_vertex(v, r, c);
     }
     touched.clear();
@@ -254,7 +292,7 @@ std::size_t DStarLite::plans() const { return impl_->plans; }
 std::size_t DStarLite::queue_size() const { return impl_->queue.size(); }
 
 std::size_t DStarLite::memory_bytes() const {
-  return impl_->g.capacity() * sizeof(Cost) + impl_->rhs.capacity() * sizeof(Cost) +
+  return impl_->node.capacity() * sizeof(Impl::Node) +
          impl_->queue.memory_bytes() + impl_->touched.capacity() * sizeof(int);
 }
 

@@ -519,11 +519,11 @@ TEST(DStarLite, OneRowCorridor) {
   EXPECT_NEAR(p.path_cost(), 2.0, 1e-12);
 }
 
-TEST(DStarLite, MemoryIsTwentyBytesPerCellPlusTheQueue) {
+TEST(DStarLite, MemoryIsSixteenBytesPerCellPlusTheQueue) {
   DStarLite p(OccupancyGrid(300, 200), {0, 0}, {299, 199});
   p.plan();
-  const std::size_t n = 300 * 200;
-  EXPECT_GE(p.memory_bytes(), n * 20);
+  const std::size_t padded = 302 * 202;  // g and rhs also cover a one-cell border
+  EXPECT_GE(p.memory_bytes(), padded * 16);
   // The queue holds at most a frontier here, far below one entry per cell.
-  EXPECT_LT(p.memory_bytes(), n * 20 + n * 24 / 4);
+  EXPECT_LT(p.memory_bytes(), padded * 16 + padded * 24 / 4);
 }

@@ -222,7 +222,7 @@ def test_replanning_near_the_start_expands_far_fewer_nodes():
     _, cost, expanded_a = cn.astar(p.grid, p.start, p.goal, return_expanded=True)
     assert p.path_cost == pytest.approx(cost, abs=1e-9)
     assert p.expanded * 20 < expanded_a
-    assert p.memory_bytes >= 300 * 300 * 20
+    assert p.memory_bytes >= 300 * 300 * 16
 
 
 def test_copies_are_independent():

@@ -30,13 +30,15 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal);
 /// previous search instead of starting over.
 ///
 /// The optimised D* Lite of Koenig & Likhachev (2002), Fig. 4: a backward search from the goal,
-/// priorities [min(g, rhs) + h(start, s) + km; min(g, rhs)] with the key modifier km, an indexed
-/// 4-ary heap and flat g / rhs arrays (no allocation per node). A changed cell updates the rhs of
-/// itself and its 8 neighbours: those are exactly the vertices whose edges it alters, including the
-/// diagonals between its orthogonal neighbours whose corner-cutting status it decides.
+/// priorities [min(g, rhs) + h(start, s) + km; min(g, rhs)] with the key modifier km, in exact
+/// lexicographic order. g and rhs live in one flat array; the queue is a radix heap over the
+/// integer keys with stale-entry skipping (no allocation per node once its buffers have grown).
+/// A changed cell updates the rhs of itself and its 8 neighbours: those are exactly the vertices
+/// whose edges it alters, including the diagonals between its orthogonal neighbours whose
+/// corner-cutting status it decides.
 ///
-/// Memory: 20 bytes per cell (g, rhs, queue index) plus 24 bytes per queued vertex, plus the
-/// grid's 1 byte per cell. Copies are independent planners (deep copies).
+/// Memory: 16 bytes per cell (g, rhs) plus 24 bytes per queue entry, plus 2 bytes per cell for
+/// the grid and its padded search copy. Copies are independent planners (deep copies).
 class DStarLite {
  public:
   /// Plans on `grid` (its blocked flags are the configuration space) from `start` to `goal`.
@@ -75,10 +77,11 @@ class DStarLite {
   std::size_t total_expanded() const;
   /// Number of plan() calls so far.
   std::size_t plans() const;
-  /// Vertices in the priority queue now.
+  /// Entries in the priority queue now (outdated ones included until they surface or are
+  /// dropped; the queue is compacted whenever it doubles).
   std::size_t queue_size() const;
-  /// Bytes held by the search state: g, rhs, the queue's index and entries (capacity), and the
-  /// update scratch buffer; excludes the grid itself (grid().size() bytes).
+  /// Bytes held by the search state: g, rhs, the queue's entries (capacity) and the update
+  /// scratch buffer; excludes the grid and its padded copy (about 2 bytes per cell).
   std::size_t memory_bytes() const;
 
  private:

@@ -25,7 +25,8 @@ void DwaParams::validate() const {
   require_positive(clearance_cap, "clearance_cap");
   detail::require_positive_or_inf(braking_deceleration, "braking_deceleration");
   require_non_negative(safety_margin, "safety_margin");
-  if (clearance_backend != ClearanceBackend::Analytic && clearance_backend != ClearanceBackend::Fcl) {
+  if (clearance_backend != ClearanceBackend::Analytic &&
+      clearance_backend != ClearanceBackend::Fcl) {
     throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
                           std::to_string(static_cast<int>(clearance_backend)));
   }

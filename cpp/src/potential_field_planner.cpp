@@ -23,7 +23,8 @@ void PotentialFieldParams::validate() const {
   require_positive(influence_distance, "influence_distance");
   require_positive(heading_gain, "heading_gain");
   require_non_negative(slow_down_radius, "slow_down_radius");
-  if (clearance_backend != ClearanceBackend::Analytic && clearance_backend != ClearanceBackend::Fcl) {
+  if (clearance_backend != ClearanceBackend::Analytic &&
+      clearance_backend != ClearanceBackend::Fcl) {
     throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
                           std::to_string(static_cast<int>(clearance_backend)));
   }

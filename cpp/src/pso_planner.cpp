@@ -64,7 +64,8 @@ void PsoParams::validate() const {
   require_non_negative(bearing_weight, "bearing_weight");
   detail::require_positive_or_inf(comfort_max_dv, "comfort_max_dv");
   detail::require_positive_or_inf(comfort_max_dw, "comfort_max_dw");
-  if (clearance_backend != ClearanceBackend::Analytic && clearance_backend != ClearanceBackend::Fcl) {
+  if (clearance_backend != ClearanceBackend::Analytic &&
+      clearance_backend != ClearanceBackend::Fcl) {
     throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
                           std::to_string(static_cast<int>(clearance_backend)));
   }
@@ -148,9 +149,10 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
     return c;
   }
   if (saturated) {
-    c.clearance_term = std::isinf(c.clearance)
-                           ? 0.0
-                           : params_.alpha3 * (1.0 / c.clearance - 1.0 / params_.influence_distance);
+    c.clearance_term =
+        std::isinf(c.clearance)
+            ? 0.0
+            : params_.alpha3 * (1.0 / c.clearance - 1.0 / params_.influence_distance);
   } else {
     c.clearance_term = params_.alpha3 / c.clearance;  // 0 for an empty world
   }

@@ -190,7 +190,8 @@ TEST(LocalClearance, GatherRegionAndCapLimitWhatIsSeen) {
   EXPECT_NEAR(lc.clearance(origin, 0.61), 0.6, 1e-12);
   EXPECT_EQ(lc.clearance(origin, 0.6), kInf);  // nothing strictly nearer than the cap
   EXPECT_NEAR(lc.clearance(Pose2(2.0, 0.0, 1.0)), 0.1, 1e-12);
-  expect_throws_with([&] { lc.obstacle_index(2); }, "gathered obstacle 2 is out of range for 2 gathered");
+  expect_throws_with([&] { lc.obstacle_index(2); },
+                     "gathered obstacle 2 is out of range for 2 gathered");
 }
 
 TEST(LocalClearance, ArcCheckFindsTheFirstContactOnStraightLinesAndTurns) {
@@ -457,7 +458,9 @@ TEST(PsoPlanner, ControlStepAllocatesNothingAfterWarmUp) {
     PsoPlanner pso(PsoParams{}, fp);
     pso.compute({Pose2(0, 0, 0), {0.5, 0.0}}, Vec2(4, 1), w);
     const long before = g_allocations.load();
-    for (int k = 0; k < 5; ++k) pso.compute({Pose2(0.05 * k, 0, 0.1 * k), {0.5, 0.1}}, Vec2(4, 1), w);
+    for (int k = 0; k < 5; ++k) {
+      pso.compute({Pose2(0.05 * k, 0, 0.1 * k), {0.5, 0.1}}, Vec2(4, 1), w);
+    }
     EXPECT_EQ(g_allocations.load() - before, 0);
     EXPECT_GT(pso.diagnostics().gathered, 5);
   }
@@ -469,7 +472,8 @@ TEST(PsoPlanner, DiagnosticsAddUpToTheFitness) {
   PsoPlanner pso(PsoParams{}, Footprint::rectangle());
   const Command c = pso.compute({Pose2(0, 0, 0), {0.5, 0.0}}, Vec2(4, 0), w);
   const PlannerDiagnostics& d = pso.diagnostics();
-  EXPECT_NEAR(d.fitness, d.distance_term + d.heading_term + d.clearance_term + d.bearing_term, 1e-12);
+  EXPECT_NEAR(d.fitness, d.distance_term + d.heading_term + d.clearance_term + d.bearing_term,
+              1e-12);
   EXPECT_EQ(d.iterations, 30);
   EXPECT_EQ(d.evaluations, 100 * 30);
   EXPECT_EQ(d.gathered, 1);
@@ -703,7 +707,8 @@ TEST(PotentialFieldPlanner, RespectsLimitsAndTheAccelerationWindow) {
   for (int trial = 0; trial < 300; ++trial) {
     World w = random_world(rng, 10, 3.0, Vec2::Zero(), 0.5);
     const Command last{0.3 + 0.4 * u(rng), u(rng)};
-    const Command c = pf.compute({Pose2(0, 0, kPi * u(rng)), last}, Vec2(3 * u(rng), 3 * u(rng)), w);
+    const Vec2 wp(3 * u(rng), 3 * u(rng));
+    const Command c = pf.compute({Pose2(0, 0, kPi * u(rng)), last}, wp, w);
     EXPECT_GE(c.v, 0.0);
     EXPECT_LE(c.v, 0.6);
     EXPECT_LE(std::abs(c.w), 1.0);
@@ -715,7 +720,8 @@ TEST(PotentialFieldPlanner, RespectsLimitsAndTheAccelerationWindow) {
 TEST(PotentialFieldPlanner, BadParametersNameTheField) {
   PotentialFieldParams p;
   p.influence_distance = 0.0;
-  expect_throws_with([&] { PotentialFieldPlanner{p}; }, "influence_distance must be positive, got 0");
+  expect_throws_with([&] { PotentialFieldPlanner{p}; },
+                     "influence_distance must be positive, got 0");
   p = PotentialFieldParams{};
   p.speed = -1.0;
   expect_throws_with([&] { PotentialFieldPlanner{p}; }, "speed must be non-negative, got -1");
@@ -768,7 +774,8 @@ TEST(DwaPlanner, CommandsStayInTheDynamicWindow) {
   for (int trial = 0; trial < 300; ++trial) {
     World w = random_world(rng, 10, 3.0, Vec2::Zero(), 0.8);
     const Command last{0.4 + 0.5 * u(rng), 1.6 * u(rng)};
-    const Command c = dwa.compute({Pose2(0, 0, kPi * u(rng)), last}, Vec2(3 * u(rng), 3 * u(rng)), w);
+    const Vec2 wp(3 * u(rng), 3 * u(rng));
+    const Command c = dwa.compute({Pose2(0, 0, kPi * u(rng)), last}, wp, w);
     const Command prev = Unicycle(p.limits).clamp(last);
     EXPECT_GE(c.v, 0.0);
     EXPECT_LE(c.v, 0.8);

@@ -53,14 +53,14 @@ struct PsoParams {
 
   // --- the swarm, Eqs. (4)-(7) ----------------------------------------------------------------
   int particles{100};  ///< N, the paper's 100
-  int iterations{30};  ///< swarm evaluations per control step (particles x iterations fitness calls)
+  int iterations{30};  ///< swarm evaluations per step (particles x iterations fitness calls)
   /// Velocity update. Default: constriction (Clerc & Kennedy 2002), which converges; the paper's
   /// rule (no inertia) is PsoVariant::Paper.
   PsoVariant variant{PsoVariant::Constriction};
   double inertia{0.7298};   ///< w of the Inertia variant
   double cognitive{2.05};   ///< c1 of Eq. (4)
   double social{2.05};      ///< c2 of Eq. (4)
-  double max_velocity_fraction{1.0};  ///< particle velocity clamp, fraction of the search box (inf = off)
+  double max_velocity_fraction{1.0};  ///< velocity clamp, fraction of the search box (inf = off)
   int early_stop_patience{0};         ///< stop after this many non-improving iterations (0 = off)
   double early_stop_tolerance{1e-9};  ///< improvement that still counts
   std::uint64_t seed{0};              ///< the swarm's random stream; reset() restarts it

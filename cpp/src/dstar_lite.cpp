@@ -74,13 +74,17 @@ struct DStarLite::Impl {
   }
 
   // UpdateVertex(v): a consistent vertex simply leaves its entries to go stale.
-  void update_vertex(int v, int r, int c) {
+  [[gnu::always_inline]] inline void update_vertex(int v, int r, int c) {
     if (node[v].g == node[v].rhs) return;
     queue.push(key(v, r, c), v, r);
-    if (queue.size() >= compact_at) {
-      queue.compact([this](const detail::KeyQueue::Entry& e) { return live(e); });
-      compact_at = std::max(kMinCompact, 2 * queue.size());
-    }
+    if (queue.size() >= compact_at) compact();
+  }
+
+  // Drops the outdated entries once the queue has doubled since the last time, which bounds the
+  // garbage to the live entries' number and costs O(1) per push, amortised.
+  [[gnu::noinline]] void compact() {
+    queue.compact([this](const detail::KeyQueue::Entry& e) { return live(e); });
+    compact_at = std::max(kMinCompact, 2 * queue.size());
   }
 
   // Calls f(w, row, col, cost) for each legal move out of vertex u = (r, c): unrolled, in the
@@ -136,8 +140,10 @@ struct DStarLite::Impl {
         // Over-consistent: u's cost is final; relax its predecessors.
         node[u].g = node[u].rhs;
         const Cost gu = node[u].g;
+        // (The goal needs no exclusion here or below: its rhs of 0 is never beaten nor matched
+        // by g + step > 0.)
         for_moves(u, ur, uc, [&](int p, int pr, int pc, Cost step) {
-          if (gu + step < node[p].rhs && p != goal_id) {
+          if (gu + step < node[p].rhs) {
             node[p].rhs = gu + step;
             update_vertex(p, pr, pc);
           }
@@ -148,7 +154,7 @@ struct DStarLite::Impl {
         const Cost g_old = node[u].g;
         node[u].g = kInfinity;
         for_moves(u, ur, uc, [&](int p, int pr, int pc, Cost step) {
-          if (node[p].rhs == g_old + step && p != goal_id) {
+          if (node[p].rhs == g_old + step) {
             node[p].rhs = best_successor(p, pr, pc);
             update_vertex(p, pr, pc);
           }

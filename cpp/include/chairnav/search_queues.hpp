@@ -99,7 +99,7 @@ class KeyQueue {
     } else {
       const int b = bucket_of(key);
       buckets_[b].emplace_back(key, v, tag);
-      set_bit(b);
+      lowest_ = b > 0 && b < lowest_ ? b : lowest_;
     }
     ++size_;
   }
@@ -114,7 +114,6 @@ class KeyQueue {
   /// Removes the entry top() returned.
   void pop() {
     buckets_[0].pop_back();
-    if (buckets_[0].empty()) clear_bit(0);
     --size_;
   }
 
@@ -130,10 +129,10 @@ class KeyQueue {
       return v.size();
     };
     size_ = filter(below_);
-    mask_[0] = mask_[1] = mask_[2] = 0;
+    lowest_ = kBuckets;
     for (int b = 0; b < kBuckets; ++b) {
       const std::size_t n = filter(buckets_[b]);
-      if (n) set_bit(b);
+      if (n && b > 0 && b < lowest_) lowest_ = b;
       size_ += n;
     }
   }
@@ -157,33 +156,27 @@ class KeyQueue {
     return lo ? 64 - __builtin_clzll(lo) : 0;
   }
 
-  void set_bit(int b) { mask_[b >> 6] |= std::uint64_t{1} << (b & 63); }
-  void clear_bit(int b) { mask_[b >> 6] &= ~(std::uint64_t{1} << (b & 63)); }
-  int first_bucket() const {
-    for (int w = 0; w < 3; ++w) {
-      if (mask_[w]) return 64 * w + __builtin_ctzll(mask_[w]);
-    }
-    return -1;
-  }
-
   // Moves `from`'s entries to the buckets for the new minimum `last_`.
   void scatter(std::vector<Entry>& from) {
     for (const Entry& e : from) {
       const int b = bucket_of(e.key);
       buckets_[b].push_back(e);
-      set_bit(b);
+      lowest_ = b > 0 && b < lowest_ ? b : lowest_;
     }
     from.clear();
   }
 
   // Bucket 0 is empty: the smallest key of the first non-empty bucket becomes the minimum.
   void refill() {
-    const int i = first_bucket();
+    // No bucket below lowest_ holds anything (bucket 0 aside); a cheap hint instead of a bitmask
+    // kept up to date on every push.
+    int i = lowest_;
+    while (buckets_[i].empty()) ++i;
     std::vector<Entry>& from = buckets_[i];
     HeapKey lo = from.front().key;
     for (const Entry& e : from) lo = e.key < lo ? e.key : lo;
     last_ = lo;
-    clear_bit(i);
+    lowest_ = i + 1;
     // Every entry of bucket i lands in a lower bucket, so `from` is not appended to meanwhile.
     scatter(from);
   }
@@ -195,7 +188,7 @@ class KeyQueue {
       all.insert(all.end(), buckets_[b].begin(), buckets_[b].end());
       buckets_[b].clear();
     }
-    mask_[0] = mask_[1] = mask_[2] = 0;
+    lowest_ = kBuckets;
     HeapKey lo = all.front().key;
     for (const Entry& e : all) lo = e.key < lo ? e.key : lo;
     last_ = lo;
@@ -204,7 +197,7 @@ class KeyQueue {
 
   std::vector<Entry> below_;              // pushed below last_, awaiting a rebase
   std::vector<Entry> buckets_[kBuckets];  // see the class comment
-  std::uint64_t mask_[3]{0, 0, 0};        // bit b set when buckets_[b] is non-empty
+  int lowest_{kBuckets};                  // no bucket in 1..lowest_-1 holds an entry
   HeapKey last_{};
   std::size_t size_{0};
 };

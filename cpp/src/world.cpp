@@ -137,7 +137,10 @@ struct World::Impl {
       geom = std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(), kObstacleHeight);
       tf = planar_transform(o.center, o.angle);
     } else if (o.shape == Obstacle::Shape::Circle) {
-      geom = std::make_shared<fcl::Cylinderd>(o.radius, kObstacleHeight);
+      // A sphere centred on z = 0 is exact for planar distances to a z-prism or sphere centred on
+      // z = 0 (the nearest points stay at z = 0) and gets FCL's closed-form solvers, where a
+      // cylinder would go through GJK (~10x slower).
+      geom = std::make_shared<fcl::Sphered>(o.radius);
       tf = planar_transform(o.center, 0.0);
     } else {
       // Convex prism around the vertex mean: n top + n bottom vertices, 2 caps + n side quads.
@@ -185,18 +188,37 @@ int index_of(const fcl::CollisionObjectd* o) {
 fcl::DistanceRequestd distance_request(bool nearest_points) {
   fcl::DistanceRequestd req;
   req.enable_nearest_points = nearest_points;
-  req.enable_signed_distance = true;
   req.distance_tolerance = 1e-9;
   return req;
 }
 
-// One exact FCL pair query between the footprint and an obstacle.
+// One exact FCL pair query. The unsigned request keeps FCL's specialised solvers (sphere-box,
+// sphere-sphere: ~0.15 us against ~1.7 us for the signed-distance path, FCL 0.7 here); only a pair
+// that touches or overlaps pays for a contact query, whose penetration depth gives the negative
+// distance. (FCL 0.7's signed distance runs libccd's EPA, which asserts on some sphere pairs.)
+double pair_distance(const fcl::CollisionGeometryd* a, const fcl::Transform3d& ta,
+                     const fcl::CollisionGeometryd* b, const fcl::Transform3d& tb,
+                     const fcl::DistanceRequestd& req, fcl::DistanceResultd& res) {
+  res.clear();
+  fcl::distance(a, ta, b, tb, req, res);
+  if (res.min_distance > 0.0) return res.min_distance;
+  fcl::CollisionRequestd creq(1, /*enable_contact=*/true);
+  fcl::CollisionResultd cres;
+  if (fcl::collide(a, ta, b, tb, creq, cres) == 0) return 0.0;  // touching
+  const fcl::Contactd& c = cres.getContact(0);
+  res.nearest_points[0] = c.pos;
+  res.nearest_points[1] = c.pos;
+  return -std::max(c.penetration_depth, 0.0);
+}
+
+// One exact FCL pair query between the footprint and an obstacle, with nearest points.
 DistanceResult exact_distance(const fcl::CollisionGeometryd& fp_geom, const fcl::Transform3d& fp_tf,
-                              const fcl::CollisionObjectd& obj, const fcl::DistanceRequestd& req) {
+                              const fcl::CollisionObjectd& obj) {
+  static const fcl::DistanceRequestd req = distance_request(true);
   fcl::DistanceResultd res;
-  fcl::distance(&fp_geom, fp_tf, obj.collisionGeometry().get(), obj.getTransform(), req, res);
   DistanceResult out;
-  out.distance = res.min_distance;
+  out.distance =
+      pair_distance(&fp_geom, fp_tf, obj.collisionGeometry().get(), obj.getTransform(), req, res);
   out.point_on_footprint = res.nearest_points[0].head<2>();
   out.point_on_obstacle = res.nearest_points[1].head<2>();
   out.obstacle = index_of(&obj);
@@ -205,7 +227,6 @@ DistanceResult exact_distance(const fcl::CollisionGeometryd& fp_geom, const fcl:
 
 struct DistanceData {
   const fcl::CollisionObjectd* query;
-  fcl::DistanceRequestd request;
   DistanceResult best;
 };
 
@@ -213,8 +234,8 @@ bool distance_callback(fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, voi
                        double& dist) {
   auto* data = static_cast<DistanceData*>(cdata);
   const fcl::CollisionObjectd* other = o1 == data->query ? o2 : o1;
-  DistanceResult r = exact_distance(*data->query->collisionGeometry(), data->query->getTransform(),
-                                    *other, data->request);
+  DistanceResult r =
+      exact_distance(*data->query->collisionGeometry(), data->query->getTransform(), *other);
   if (r.obstacle >= 0 && (data->best.obstacle < 0 || r.distance < data->best.distance)) {
     data->best = r;
   }
@@ -399,7 +420,7 @@ DistanceResult World::nearest(const Footprint& footprint, const Pose2& pose,
   if (mgr.empty()) return none;
   fcl::CollisionObjectd query(footprint_geometry(footprint), footprint_transform(footprint, pose));
   query.computeAABB();
-  DistanceData data{&query, distance_request(true), none};
+  DistanceData data{&query, none};
   const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(mgr).distance(&query, &data,
                                                                    distance_callback);
   return data.best;
@@ -420,8 +441,7 @@ DistanceResult World::distance_to(int index, const Footprint& footprint, const P
   pose.validate();
   obstacle(index);  // range check
   auto geom = footprint_geometry(footprint);
-  return exact_distance(*geom, footprint_transform(footprint, pose), *impl_->objects[index],
-                        distance_request(true));
+  return exact_distance(*geom, footprint_transform(footprint, pose), *impl_->objects[index]);
 }
 
 RayHit World::ray_cast(const Vec2& origin, double angle, double max_range,
@@ -509,9 +529,9 @@ double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
   double best = kInf;
   auto visit = [&](std::size_t k) {
     fcl::DistanceResultd res;
-    fcl::distance(impl_->geometry.get(), tf, objects[impl_->indices[k]]->collisionGeometry().get(),
-                  objects[impl_->indices[k]]->getTransform(), impl_->request, res);
-    best = std::min(best, res.min_distance);
+    const auto& obj = *objects[impl_->indices[k]];
+    best = std::min(best, pair_distance(impl_->geometry.get(), tf, obj.collisionGeometry().get(),
+                                        obj.getTransform(), impl_->request, res));
   };
   visit(first);
   for (std::size_t k = 0; k < n; ++k) {

@@ -1,6 +1,6 @@
 #pragma once
 /// The obstacles around the chair and every distance, collision and ray query against them.
-/// Geometry lives in FCL: each planar shape is extruded along z into an FCL prism (box, cylinder,
+/// Geometry lives in FCL: each planar shape is extruded along z into an FCL shape (box, a sphere for a disc,
 /// convex prism) and every query goes through FCL's narrow phase, with a DynamicAABBTree
 /// broadphase so that query cost grows slowly with the number of obstacles.
 

@@ -73,7 +73,7 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
       const Cost f = cand + detail::octile(wr, wc, goal.row, goal.col);
       open.push(static_cast<std::uint64_t>(f), w, wr);
     };
-    // Unrolled in for_each_move's order; a diagonal needs both orthogonal cells beside it free.
+    // Unrolled, N, S, W, E, NW, NE, SW, SE; a diagonal needs both orthogonal cells beside it free.
     const bool n = !(state[u - width] & kBlocked);
     const bool so = !(state[u + width] & kBlocked);
     const bool we = !(state[u - 1] & kBlocked);

@@ -87,8 +87,8 @@ struct DStarLite::Impl {
     compact_at = std::max(kMinCompact, 2 * queue.size());
   }
 
-  // Calls f(w, row, col, cost) for each legal move out of vertex u = (r, c): unrolled, in the
-  // order of detail::for_each_move; a diagonal needs both orthogonal cells beside it free. The
+  // Calls f(w, row, col, cost) for each legal move out of vertex u = (r, c), unrolled in the fixed
+  // order N, S, W, E, NW, NE, SW, SE; a diagonal needs both orthogonal cells beside it free. The
   // moves are symmetric, so these are u's successors and its predecessors alike.
   template <class F>
   [[gnu::always_inline]] inline void for_moves(int u, int r, int c, F&& f) const {

@@ -165,6 +165,20 @@ TEST(AStar, MatchesIndependentDijkstraOnRandomGrids) {
   EXPECT_GT(with_path, cases / 3);
 }
 
+TEST(AStar, AnyNonzeroByteIsBlocked) {
+  // A wall of assorted nonzero bytes with one gap at the bottom.
+  std::vector<std::uint8_t> bytes(5 * 5, 0);
+  const std::uint8_t walls[] = {2, 4, 255, 8};
+  for (int r = 0; r < 4; ++r) bytes[r * 5 + 2] = walls[r];
+  const OccupancyGrid g(5, 5, bytes);
+  const GridPath a = astar(g, {0, 0}, {0, 4});
+  expect_valid_path(g, a.path, {0, 0}, {0, 4}, a.cost);
+  DStarLite p(g, {0, 0}, {0, 4});
+  plan_and_check(p);
+  // (0,0) -> (4,1) -> (4,3) -> (0,4): no diagonal may clip the wall's end at (3,2).
+  EXPECT_NEAR(a.cost, 8 + 2 * kSqrt2, 1e-12);
+}
+
 TEST(DStarLite, OpenGridCostIsTheOctileDistance) {
   const OccupancyGrid g(30, 50);
   DStarLite p(g, {2, 3}, {20, 45});

@@ -1,6 +1,8 @@
 #pragma once
 /// The move rules shared by A* and D* Lite: 8-connected moves costing 1 and sqrt(2) cells, no
-/// corner cutting, octile heuristic.
+/// corner cutting (a diagonal needs both orthogonal cells beside it free), octile heuristic. Both
+/// searches unroll their move loops over a padded grid (padded_grid.hpp) in one fixed order, N, S,
+/// W, E, NW, NE, SW, SE, which keeps them deterministic.
 ///
 /// Costs are held as 64-bit fixed point (kOrthogonal = 2^30 units per cell). Integer costs make
 /// every comparison exact, so the two planners see identical ties, the octile heuristic is exactly
@@ -39,29 +41,6 @@ inline Cost octile(int r0, int c0, int r1, int c1) {
   const int lo = dr < dc ? dr : dc;
   const int hi = dr < dc ? dc : dr;
   return static_cast<Cost>(hi - lo) * kOrthogonal + static_cast<Cost>(lo) * kDiagonal;
-}
-
-/// Calls `f(index, row, col, move_cost)` for every legal move out of cell (r, c) of a rows x cols
-/// row-major grid (`blocked` nonzero = blocked). A blocked cell has no moves; a diagonal needs both
-/// orthogonal cells beside it free (no corner cutting). Moves are symmetric, so these are both the
-/// successors and the predecessors of the cell. The order is fixed (N, S, W, E, then the
-/// diagonals), which keeps every search deterministic.
-template <class F>
-inline void for_each_move(const std::uint8_t* blocked, int rows, int cols, int r, int c, F&& f) {
-  const int i = r * cols + c;
-  if (blocked[i]) return;
-  const bool n = r > 0 && !blocked[i - cols];
-  const bool s = r + 1 < rows && !blocked[i + cols];
-  const bool w = c > 0 && !blocked[i - 1];
-  const bool e = c + 1 < cols && !blocked[i + 1];
-  if (n) f(i - cols, r - 1, c, kOrthogonal);
-  if (s) f(i + cols, r + 1, c, kOrthogonal);
-  if (w) f(i - 1, r, c - 1, kOrthogonal);
-  if (e) f(i + 1, r, c + 1, kOrthogonal);
-  if (n && w && !blocked[i - cols - 1]) f(i - cols - 1, r - 1, c - 1, kDiagonal);
-  if (n && e && !blocked[i - cols + 1]) f(i - cols + 1, r - 1, c + 1, kDiagonal);
-  if (s && w && !blocked[i + cols - 1]) f(i + cols - 1, r + 1, c - 1, kDiagonal);
-  if (s && e && !blocked[i + cols + 1]) f(i + cols + 1, r + 1, c + 1, kDiagonal);
 }
 
 /// Throws InvalidArgument naming `what` ("start", "goal") when `cell` is outside `grid`

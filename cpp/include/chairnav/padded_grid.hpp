@@ -1,10 +1,9 @@
 #pragma once
 /// A search-side copy of an occupancy grid with a one-cell blocked border, shared by A* and
-/// D* Lite. With the border every cell's 8 neighbours exist, so the move loop needs no bounds
+/// D* Lite. With the border every cell's 8 neighbours exist, so the move loops need no bounds
 /// checks, and moves are fixed index offsets. Vertex ids are indices into the padded array.
 
 #include <cstdint>
-#include <cstring>
 #include <vector>
 
 #include "chairnav/grid.hpp"
@@ -12,25 +11,16 @@
 
 namespace chairnav::detail {
 
-/// The 8 moves as padded-index offsets, with the two orthogonal cells a diagonal must not cut.
+/// The 8 moves (N, S, W, E, NW, NE, SW, SE) as padded-index offsets, and their costs.
 struct MoveTable {
   int offset[8];
-  int side_a[8];  ///< for diagonals (k >= 4): the orthogonal cells beside the move
-  int side_b[8];
-  int dr[8];
-  int dc[8];
   Cost cost[8];
 
   explicit MoveTable(int width) {
-    // N, S, W, E, then NW, NE, SW, SE: the same order as for_each_move.
     const int drs[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
     const int dcs[8] = {0, 0, -1, 1, -1, 1, -1, 1};
     for (int k = 0; k < 8; ++k) {
-      dr[k] = drs[k];
-      dc[k] = dcs[k];
       offset[k] = drs[k] * width + dcs[k];
-      side_a[k] = drs[k] * width;
-      side_b[k] = dcs[k];
       cost[k] = k < 4 ? kOrthogonal : kDiagonal;
     }
   }
@@ -45,10 +35,12 @@ class PaddedGrid {
         width_(grid.cols() + 2),
         cells_(static_cast<std::size_t>(grid.rows() + 2) * (grid.cols() + 2), 1),
         moves_(grid.cols() + 2) {
+    // Normalised to 0 / 1: any nonzero byte means blocked, and A* keeps its own bits above bit 0.
     const std::uint8_t* src = grid.cells().data();
     for (int r = 0; r < rows_; ++r) {
       std::uint8_t* dst = cells_.data() + static_cast<std::size_t>(r + 1) * width_ + 1;
-      std::memcpy(dst, src + static_cast<std::size_t>(r) * cols_, cols_);
+      const std::uint8_t* row = src + static_cast<std::size_t>(r) * cols_;
+      for (int c = 0; c < cols_; ++c) dst[c] = row[c] != 0;
     }
   }
 
@@ -71,20 +63,6 @@ class PaddedGrid {
 
   bool blocked(int v) const { return cells_[v] != 0; }
   void set(int v, bool blocked) { cells_[v] = blocked ? 1 : 0; }
-
-  /// Calls f(k, w) for every legal move k from the free vertex `v` to `w` (no corner cutting).
-  template <class F>
-  void for_each_move(int v, F&& f) const {
-    const std::uint8_t* b = cells_.data();
-    for (int k = 0; k < 4; ++k) {
-      const int w = v + moves_.offset[k];
-      if (!b[w]) f(k, w);
-    }
-    for (int k = 4; k < 8; ++k) {
-      const int w = v + moves_.offset[k];
-      if (!b[w] && !b[v + moves_.side_a[k]] && !b[v + moves_.side_b[k]]) f(k, w);
-    }
-  }
 
  private:
   int rows_;

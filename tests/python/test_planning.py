@@ -271,3 +271,40 @@ def test_waypoint_legs_of_planned_paths_are_in_sight():
         legs = np.vstack([grid.cell_center(path[0]), w])
         assert all(cn.line_of_sight(grid, a, b) for a, b in zip(legs, legs[1:]))
         np.testing.assert_allclose(w[-1], grid.cell_center((39, 39)))
+
+
+def test_planning_releases_the_gil():
+    import threading
+    import time
+
+    rng = np.random.default_rng(9)
+    blocked = random_grid(rng, 1500, 1500, 0.2)
+    blocked[0, 0] = blocked[-1, -1] = False
+    grid = cn.OccupancyGrid(blocked)
+    searches = {
+        "DStarLite.plan": lambda p=cn.DStarLite(grid, start=(0, 0), goal=(1499, 1499)): p.plan(),
+        "astar": lambda: cn.astar(grid, (0, 0), (1499, 1499)),
+    }
+    for name, search in searches.items():
+        took = {}
+
+        def work(search=search, took=took):
+            t0 = time.perf_counter()
+            search()
+            took["s"] = time.perf_counter() - t0
+
+        thread = threading.Thread(target=work)
+        # The longest stretch this thread could not run while the other one searched: the whole
+        # search if the GIL were held (counting from before start(), which waits for the worker
+        # to begin, and the worker could search before start() returns), a scheduler slice when
+        # it is released.
+        last = time.perf_counter()
+        longest = 0.0
+        thread.start()
+        while thread.is_alive():
+            now = time.perf_counter()
+            longest = max(longest, now - last)
+            last = now
+        thread.join()
+        assert took["s"] > 0.02, f"{name} too quick to tell"
+        assert longest < 0.5 * took["s"], f"{name} held the GIL: {longest:.3f} s of {took['s']:.3f} s"

@@ -307,4 +307,5 @@ def test_planning_releases_the_gil():
             last = now
         thread.join()
         assert took["s"] > 0.02, f"{name} too quick to tell"
-        assert longest < 0.5 * took["s"], f"{name} held the GIL: {longest:.3f} s of {took['s']:.3f} s"
+        stalled = f"{name} held the GIL: {longest:.3f} s of {took['s']:.3f} s"
+        assert longest < 0.5 * took["s"], stalled

@@ -359,8 +359,14 @@ void bind_local(py::module_& m) {
            py::arg("duration"), py::arg("margin") = 0.0,
            py::arg("start_clearance") = std::numeric_limits<double>::quiet_NaN(),
            py::arg("free_after") = kInf, py::arg("max_queries") = 64, py::arg("track_cap") = 0.0,
+           py::arg("first_contact") = true,
+           py::arg("probe_first") = std::numeric_limits<double>::quiet_NaN(),
+           py::arg("slack") = 0.0,
            "Continuous collision check along the arc of constant (v [m/s], w [rad/s]) for "
-           "`duration` [s], with clearance `margin` [m].");
+           "`duration` [s], with clearance `margin` [m] (conservative advancement; `slack` [m]: "
+           "allowed dip below the margin between checked poses).")
+      .def("sweep_rate", &LocalClearance::sweep_rate, py::arg("v"), py::arg("w"),
+           "Fastest speed of any footprint point for the command (v, w) [m/s].");
 
   py::class_<LocalPlanner>(m, "LocalPlanner", py::dynamic_attr(),
                            "A local motion planner (PSO, potential field, DWA).")

@@ -86,8 +86,11 @@ Command DwaPlanner::compute(const PlannerState& state, const Vec2& waypoint, con
       // clearance_cap metres of travel (at most one full turn), and at least the horizon.
       double duration = v > 1e-9 ? std::max(T, params_.clearance_cap / v) : T;
       if (std::abs(w) > 1e-9) duration = std::min(duration, std::max(T, 2.0 * kPi / std::abs(w)));
-      const ArcCheck arc = clearance_.check_arc(pose, v, w, duration, margin, start_clearance,
-                                                kInf, 64, params_.clearance_cap);
+      // As for PSO: the pose after one period is always checked, and between checked poses the
+      // clearance may dip to half the margin (never to contact).
+      const ArcCheck arc =
+          clearance_.check_arc(pose, v, w, duration, margin, start_clearance, kInf, 64,
+                               params_.clearance_cap, true, params_.dt, 0.5 * margin);
       ++diagnostics_.evaluations;
       if (arc.collision) {
         // Admissible only if the chair, after this period, can still brake before the contact.

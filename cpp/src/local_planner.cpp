@@ -94,8 +94,9 @@ Aabb2 square_region(const Vec2& center, double radius) {
 }
 
 double effective_margin(double margin, double current_clearance) {
-  if (!(current_clearance > margin)) return std::max(0.0, 0.5 * current_clearance);
-  return margin;
+  if (current_clearance > margin) return margin;
+  // Already inside the margin: no closer than now (the current pose itself stays admissible).
+  return std::max(0.0, std::min(margin, current_clearance - 1e-9));
 }
 
 void require_positive_or_inf(double value, const char* name) {
@@ -320,6 +321,20 @@ void LocalClearance::gather(const World& world, const Aabb2& region, const Vec2&
   });
 }
 
+double LocalClearance::sweep_rate(double v, double w) const {
+  if (footprint_.shape() == Footprint::Shape::Circle || w == 0.0) {
+    return std::abs(v) + footprint_.bounding_radius() * std::abs(w);
+  }
+  // Each body point (x, y) moves at the constant speed |(v - w y, w x)| along its own arc; the
+  // fastest points of a rectangle are corners.
+  const double x0 = footprint_.offset() - 0.5 * footprint_.length();
+  const double x1 = footprint_.offset() + 0.5 * footprint_.length();
+  const double y = 0.5 * footprint_.width();
+  const double lateral = std::abs(v) + std::abs(w) * y;  // the corner on the outer side
+  const double forward = std::abs(w) * std::max(std::abs(x0), std::abs(x1));
+  return std::sqrt(lateral * lateral + forward * forward);
+}
+
 std::size_t LocalClearance::gathered() const {
   return backend_ == ClearanceBackend::Fcl ? impl_->fcl_indices.size() : impl_->shapes.size();
 }
@@ -337,7 +352,8 @@ double LocalClearance::clearance(const Pose2& pose, double cap) const {
   if (backend_ == ClearanceBackend::Fcl) return m.fcl->clearance(pose, cap);
   double best = cap;
   if (footprint_.shape() == Footprint::Shape::Circle) {
-    const Vec2 c = footprint_.center(pose);
+    // A disc is centred on the reference point (no trigonometry needed).
+    const Vec2 c = footprint_.offset() == 0.0 ? pose.position() : footprint_.center(pose);
     const double r = footprint_.radius();
     // Sorted by key: once key - |c - anchor| - r reaches the best, no later obstacle can be nearer.
     const double shift = (c - m.anchor).norm() + r;
@@ -352,7 +368,13 @@ double LocalClearance::clearance(const Pose2& pose, double cap) const {
     const double shift = (f.c - m.anchor).norm() + rf;
     for (const auto& s : m.shapes) {
       if (s.key - shift >= best) break;
-      if ((f.c - s.c).norm() - s.bound - rf >= best) continue;
+      // Cheap lower bound: the obstacle's bounding disc against the rectangle itself (much
+      // tighter than against the rectangle's circumscribed disc for a long chair).
+      const Vec2 d = s.c - f.c;
+      if (point_box(f.u.dot(d), f.u.x() * d.y() - f.u.y() * d.x(), f.hl, f.hw) - s.bound >=
+          best) {
+        continue;
+      }
       best = std::min(best, m.rect_distance(f, s, best));
     }
   }
@@ -448,7 +470,8 @@ DistanceResult LocalClearance::distance_to(std::size_t k, const Pose2& pose) con
 
 ArcCheck LocalClearance::check_arc(const Pose2& start, double v, double w, double duration,
                                    double margin, double start_clearance, double free_after,
-                                   int max_queries, double track_cap) const {
+                                   int max_queries, double track_cap, bool first_contact,
+                                   double probe_first, double slack) const {
   ArcCheck out;
   out.time = duration;
   double d = start_clearance;
@@ -457,40 +480,65 @@ ArcCheck LocalClearance::check_arc(const Pose2& start, double v, double w, doubl
     ++out.queries;
   }
   out.min_clearance = d;
-  if (d - margin <= kContactTolerance) {
+  if (d <= margin) {  // the start itself; later poses get the contact tolerance
     out.collision = true;
     out.time = 0.0;
     return out;
   }
-  const double rate = std::abs(v) + footprint_.bounding_radius() * std::abs(w);
+  const double rate = sweep_rate(v, w);
   if (!(duration > 0.0) || !(rate > 0.0)) return out;
   const double t_free = std::min(duration, free_after);
-  double t = (d - margin) / rate;
+  // Between checked poses the clearance may dip by up to `slack` below the margin.
+  const double step_margin = margin - std::max(0.0, slack);
+  double t = (d - step_margin) / rate;
   if (t >= t_free) return out;
-  // Probes first: a pose inside the margin anywhere on the arc proves a collision at once (an arc
-  // into an obstacle is otherwise crept along in small steps), and each free probe clears an
-  // interval around itself, (d - margin) / rate on either side.
-  constexpr int kProbes = 3;
-  double probe_t[kProbes], probe_r[kProbes];
+  auto pose_at = [&](double time) { return Unicycle::step_exact(start, v, w, time); };
+  // Obstacles farther than the rest of the sweep can reach cannot be hit.
+  auto query = [&](double time, double until) {
+    const double reach = margin + rate * (until - t) + kContactTolerance;
+    const double c = clearance(pose_at(time), std::max(reach, track_cap));
+    ++out.queries;
+    out.min_clearance = std::min(out.min_clearance, c);
+    return c;
+  };
+  // Probes in bisection order: a pose inside the margin anywhere on the arc proves a collision at
+  // once (an arc into an obstacle is otherwise crept along in small steps), and each free probe
+  // clears (d - margin) / rate on either side of itself. Probes inside a cleared stretch are
+  // skipped.
+  constexpr int kMaxProbes = 7;
+  constexpr double kFractions[kMaxProbes] = {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875};
+  double probe_t[kMaxProbes + 1], probe_r[kMaxProbes + 1];
   int probes = 0;
-  if (max_queries > kProbes + 1 && t < 0.25 * t_free) {
-    const double fractions[kProbes] = {0.5, 0.25, 0.75};
-    for (double f : fractions) {
-      const double tp = t + f * (t_free - t);
-      const double dp = clearance(Unicycle::step_exact(start, v, w, tp), std::max(
-                                      margin + rate * (t_free - t) + kContactTolerance, track_cap));
-      ++out.queries;
-      out.min_clearance = std::min(out.min_clearance, dp);
-      if (dp - margin <= kContactTolerance) {
-        out.collision = true;
-        out.time = tp;  // a contact, not necessarily the first: refine below
+  double t_end = t_free;  // search the first contact before this time
+  bool contact = false;
+  // The probe asked for keeps the full margin: only the start's full-margin stretch covers it.
+  const bool hinted = probe_first > (d - margin) / rate && probe_first < t_free;
+  if (t < 0.25 * t_free || hinted) {
+    const double t_lo = t;
+    for (int k = hinted ? -1 : 0; k < kMaxProbes; ++k) {
+      if (out.queries + 1 >= max_queries) break;
+      const double tp = k < 0 ? probe_first : t_lo + kFractions[k] * (t_free - t_lo);
+      bool cleared = k >= 0 && tp <= t_lo;
+      for (int i = 0; i < probes && !cleared; ++i) {
+        cleared = std::abs(tp - probe_t[i]) <= probe_r[i];
+      }
+      if (cleared) continue;
+      const double dp = query(tp, t_free);
+      if (dp <= margin) {  // an exact pose: no tolerance needed
+        contact = true;
+        t_end = tp;
+        if (!first_contact) {
+          out.collision = true;
+          out.time = tp;
+          return out;
+        }
         break;
       }
       probe_t[probes] = tp;
-      probe_r[probes] = (dp - margin) / rate;  // +inf when nothing is within reach
+      probe_r[probes] = (dp - step_margin) / rate;  // +inf when nothing is within reach
       ++probes;
     }
-    // Sorted by time for the sweep below (insertion sort of at most three).
+    // Sorted by time for the sweep below (insertion sort of at most eight).
     for (int i = 1; i < probes; ++i) {
       for (int j = i; j > 0 && probe_t[j] < probe_t[j - 1]; --j) {
         std::swap(probe_t[j], probe_t[j - 1]);
@@ -498,12 +546,9 @@ ArcCheck LocalClearance::check_arc(const Pose2& start, double v, double w, doubl
       }
     }
   }
-  const double t_end = out.collision ? out.time : t_free;  // search the first contact before it
-  out.collision = false;
-  out.time = duration;
+  // Conservative advancement through what the probes left open.
   int next_probe = 0;
   while (t < t_end) {
-    // Skip what a probe has already cleared.
     while (next_probe < probes && t >= probe_t[next_probe] - probe_r[next_probe]) {
       t = std::max(t, probe_t[next_probe] + probe_r[next_probe]);
       ++next_probe;
@@ -514,21 +559,17 @@ ArcCheck LocalClearance::check_arc(const Pose2& start, double v, double w, doubl
       out.time = t;
       return out;
     }
-    const Pose2 p = Unicycle::step_exact(start, v, w, t);
-    // Obstacles farther than the rest of the sweep can reach cannot be hit.
     const double reach = margin + rate * (t_end - t) + kContactTolerance;
-    d = clearance(p, std::max(reach, track_cap));
-    ++out.queries;
-    out.min_clearance = std::min(out.min_clearance, d);
+    d = query(t, t_end);
     if (d >= reach) break;  // includes +inf: nothing within reach
     if (d - margin <= kContactTolerance) {
       out.collision = true;
       out.time = t;
       return out;
     }
-    t += (d - margin) / rate;
+    t += (d - step_margin) / rate;
   }
-  if (t_end < t_free) {  // a probe found a contact and nothing before it did
+  if (contact) {  // a probe found a contact and nothing before it did
     out.collision = true;
     out.time = t_end;
   }

@@ -98,7 +98,7 @@ ParticleSwarm::ParticleSwarm(int dimension, const PsoOptions& options)
   vmax_.assign(dimension_, kInf);
 }
 
-void ParticleSwarm::reseed(std::uint64_t seed) { rng_.seed(seed); }
+void ParticleSwarm::reseed(std::uint64_t seed) { rng_.reseed(seed); }
 
 double ParticleSwarm::constriction_factor(double phi) {
   require_finite(phi, "phi");

@@ -160,12 +160,16 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   if (c.fitness > bound || !params_.check_arc) return c;
   // The end of the arc is free for (rho - margin) / rate before T; a clearance beyond the query
   // cap is at least the cap.
-  const double rate = std::abs(v) + clearance_.footprint().bounding_radius() * std::abs(w);
+  const double rate = clearance_.sweep_rate(v, w);
   const double end = std::isinf(c.clearance) ? params_.influence_distance : c.clearance;
   const double free_after = rate > 0.0 ? T - (end - margin_) / rate : 0.0;
   if (free_after > 0.0) {
+    // Any contact will do (its time does not matter here). Between checked poses the clearance
+    // may dip to half the margin (never to contact); the pose reached after one period, where
+    // the next step starts, is always checked, so it keeps the full margin.
     const ArcCheck arc = clearance_.check_arc(pose_, v, w, T, margin_, start_clearance_,
-                                              free_after, kArcQueryBudget);
+                                              free_after, kArcQueryBudget, 0.0, false,
+                                              params_.dt, 0.5 * margin_);
     if (arc.collision) {
       c.collision = true;
       c.fitness = kInf;

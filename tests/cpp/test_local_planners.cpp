@@ -267,6 +267,77 @@ TEST(LocalClearance, ArcCheckAgreesWithDenseSamplingOnRandomArcs) {
   EXPECT_GT(free, 40);
 }
 
+TEST(LocalClearance, ArcCheckWithSlackAndAnyContactStaysSafe) {
+  // The PSO's settings: stop at any contact, let the clearance dip up to `slack` below the margin
+  // between checked poses. A free verdict must keep margin - slack everywhere; a collision must
+  // be a real pose within the margin.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Footprint chair = Footprint::rectangle();
+  const double margin = 0.05, slack = 0.025;
+  int collisions = 0, free = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    World w = random_world(rng, 12, 3.0, Vec2::Zero(), 1.0);
+    LocalClearance lc(chair);
+    lc.gather(w, detail::square_region(Vec2::Zero(), kInf), Vec2::Zero());
+    const Pose2 start(0.0, 0.0, kPi * u(rng));
+    if (w.clearance(chair, start) <= margin) continue;
+    const double v = 0.4 * (1 + u(rng)), om = 1.5 * u(rng), T = 1.5;
+    const double hint = trial % 2 ? T * (0.5 + 0.5 * u(rng)) : std::nan("");
+    const ArcCheck arc = lc.check_arc(start, v, om, T, margin, std::nan(""), kInf, 64, 0.0, false,
+                                      hint, slack);
+    double lowest = kInf;
+    for (int k = 0; k <= 1500; ++k) {
+      const Pose2 p = Unicycle::step_exact(start, v, om, T * k / 1500);
+      lowest = std::min(lowest, w.clearance(chair, p));
+    }
+    if (arc.collision) {
+      ++collisions;
+      if (arc.queries < 64) {
+        const Pose2 at = Unicycle::step_exact(start, v, om, arc.time);
+        EXPECT_LE(w.clearance(chair, at), margin + 2e-3) << trial;
+      }
+    } else {
+      ++free;
+      EXPECT_GE(lowest, margin - slack - 1e-3) << trial;
+    }
+  }
+  EXPECT_GT(collisions, 40);
+  EXPECT_GT(free, 40);
+}
+
+TEST(LocalClearance, SweepRateBoundsEveryFootprintPointsSpeed) {
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const Footprint& fp : {Footprint::rectangle(), Footprint::circle(0.4),
+                              Footprint::rectangle(0.8, 0.6, -0.2)}) {
+    LocalClearance lc(fp);
+    for (int trial = 0; trial < 200; ++trial) {
+      const double v = 0.8 * u(rng), w = 1.5 * u(rng);
+      const double rate = lc.sweep_rate(v, w);
+      EXPECT_LE(rate, std::abs(v) + fp.bounding_radius() * std::abs(w) + 1e-12);
+      // Numerical speed of the corners (or rim points) over a short interval never exceeds it,
+      // and the fastest one reaches it.
+      double fastest = 0.0;
+      const double dt = 1e-6;
+      for (int k = 0; k < 64; ++k) {
+        const double a = 2 * kPi * k / 64;
+        Vec2 b;
+        if (fp.shape() == Footprint::Shape::Circle) {
+          b = fp.radius() * Vec2(std::cos(a), std::sin(a));
+        } else {
+          b = Vec2(fp.offset() + 0.5 * fp.length() * (k % 2 ? 1 : -1),
+                   0.5 * fp.width() * (k % 4 < 2 ? 1 : -1));
+        }
+        const Pose2 p0(0, 0, 0), p1 = Unicycle::step_exact(p0, v, w, dt);
+        fastest = std::max(fastest, (p1.transform(b) - p0.transform(b)).norm() / dt);
+      }
+      EXPECT_LE(fastest, rate + 1e-6);
+      EXPECT_GE(fastest, rate - 1e-2 * (std::abs(v) + std::abs(w)));
+    }
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // PSO planner
 
@@ -583,8 +654,9 @@ TEST(PsoPlanner, ClosedLoopReachesWaypointsSmoothlyWithoutCollision) {
       const bool disc = fp.shape() == Footprint::Shape::Circle;
       EXPECT_EQ(k, course.waypoints.size()) << "course " << ci << " disc " << disc;
       EXPECT_LT(t, 40.0) << "course " << ci << " disc " << disc;
-      // The 0.05 m safety margin holds (up to the 1e-4 m contact tolerance).
-      EXPECT_GT(min_clearance, 0.0499) << "course " << ci << " disc " << disc;
+      // The pose after each period is always checked: it keeps the 0.05 m safety margin (up to
+      // the 1 mm contact tolerance).
+      EXPECT_GT(min_clearance, 0.0489) << "course " << ci << " disc " << disc;
     }
   }
 }

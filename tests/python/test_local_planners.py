@@ -81,8 +81,8 @@ def test_default_free_space_way_point_ahead_closed_form():
     for distance in (5.0, 0.6):
         pso = cn.PsoPlanner(p, footprint=CHAIR)
         last = cn.Command(0.8, 0.0)
-        world = cn.World()
-        cmd = pso.compute(cn.Pose2(0, 0, 0), waypoint=(distance, 0.0), world=world, last_command=last)
+        pose, world = cn.Pose2(0, 0, 0), cn.World()
+        cmd = pso.compute(pose, waypoint=(distance, 0.0), world=world, last_command=last)
         assert cmd.w == pytest.approx(0.0, abs=1e-3)
         assert cmd.v == pytest.approx(min(0.8, distance / T), abs=5e-3)
 

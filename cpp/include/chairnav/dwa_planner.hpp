@@ -42,7 +42,7 @@ struct DwaParams {
   /// after one period, can brake (at this rate, and at the angular acceleration limit) before
   /// the rollout's first contact: Fox et al.'s v <= sqrt(2 dist(v, w) a_brake) in time form.
   double braking_deceleration{1.0};
-  double safety_margin{0.05};  ///< clearance that counts as contact [m] (shrinks as for PSO)
+  double safety_margin{0.05};  ///< clearance that counts as contact [m] (as PsoParams's)
   /// Distance computation: closed-form (default) or the foundation's FCL ClearanceQuery.
   ClearanceBackend clearance_backend{ClearanceBackend::Analytic};
 

@@ -139,20 +139,33 @@ class LocalClearance {
   DistanceResult distance_to(std::size_t k, const Pose2& pose) const;
 
   /// Continuous collision check of the footprint moving from `start` along the exact arc of
-  /// constant (v, w) [m/s, rad/s] for `duration` [s], by conservative advancement (after three
-  /// probes along the arc, which catch most collisions in one query): with clearance
-  /// d at time t, no footprint point can move more than (|v| + R |w|) s in s seconds (R: the
-  /// footprint's bounding radius about the reference point), so nothing can be hit before
-  /// t + (d - margin) / (|v| + R |w|). Exact up to 1 mm; an arc that needs more than
+  /// constant (v, w) [m/s, rad/s] for `duration` [s], by conservative advancement (after up to
+  /// seven probes along the arc, which catch most collisions in a query or two): with clearance
+  /// d at time t, no footprint point moves faster than sweep_rate(v, w), so nothing can be hit
+  /// before t + (d - margin) / sweep_rate(v, w). Exact up to 1 mm (where the advancement creeps
+  /// toward a contact; the start and the probes are exact: clearance <= margin); an arc that
+  /// needs more than
   /// `max_queries` steps (it skims an obstacle for its whole length) counts as a collision.
   /// `start_clearance`: the clearance at `start` when known (NaN: computed); the part of the arc
   /// after `free_after` [s] is known free (e.g. from the end pose's clearance). Queries are capped
   /// at what the rest of the sweep can reach, but at least at `track_cap` [m], so that
-  /// `min_clearance` reports clearances up to that value.
+  /// `min_clearance` reports clearances up to that value. With `first_contact` false the check
+  /// stops at the first contact it finds (`time` is then a contact, not necessarily the first).
+  /// `probe_first` [s]: a time to probe before the others (e.g. where a similar arc hit), NaN:
+  /// none; it changes the work, not the answer (up to the contact tolerance and, with slack, the
+  /// slack band). `slack` [m]: the clearance may dip up to this much below the margin between the
+  /// checked poses (which all keep the margin); 0 is exact, a little slack saves many steps along
+  /// obstacles.
   ArcCheck check_arc(const Pose2& start, double v, double w, double duration, double margin,
                      double start_clearance = std::numeric_limits<double>::quiet_NaN(),
                      double free_after = std::numeric_limits<double>::infinity(),
-                     int max_queries = 64, double track_cap = 0.0) const;
+                     int max_queries = 64, double track_cap = 0.0, bool first_contact = true,
+                     double probe_first = std::numeric_limits<double>::quiet_NaN(),
+                     double slack = 0.0) const;
+  /// Fastest speed of any footprint point for the command (v, w) [m/s]: the rate of the
+  /// conservative advancement (|v| + r |w| for a disc, the outer front or back corner's speed
+  /// for a rectangle).
+  double sweep_rate(double v, double w) const;
 
  private:
   struct Impl;
@@ -165,8 +178,8 @@ namespace detail {
 /// A region [m] around `center` with half-width `radius` (any region when radius is infinite).
 Aabb2 square_region(const Vec2& center, double radius);
 /// Clearance margin actually used when the chair is already `current_clearance` [m] from an
-/// obstacle: `margin`, shrunk so that the current pose itself stays admissible (the chair can
-/// always move away instead of freezing).
+/// obstacle: `margin`, or, when the chair is already inside it, (just below) the current
+/// clearance: it may move away or along, never closer, instead of freezing.
 double effective_margin(double margin, double current_clearance);
 /// Positive, or +infinity for "off"; NaN and non-positive values throw InvalidArgument.
 void require_positive_or_inf(double value, const char* name);

@@ -6,7 +6,6 @@
 
 #include <cstdint>
 #include <limits>
-#include <random>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -49,7 +48,7 @@ struct PsoOptions {
   /// more than `early_stop_tolerance`, the swarm counts as converged and the run ends. 0 = off.
   int early_stop_patience{0};
   double early_stop_tolerance{1e-9};  ///< [objective units]
-  std::uint64_t seed{0};               ///< seed of the random stream (std::mt19937_64)
+  std::uint64_t seed{0};               ///< seed of the random stream (xoshiro256**)
 
   /// The paper's Eq. (4): no inertia, c1 = c2 = 1 (the paper only says c1, c2 lie in [0, 1]; we
   /// take the upper end), no velocity clamp, 100 particles.
@@ -120,6 +119,38 @@ class ObjectiveRef {
   double (*call_)(const ObjectiveRef&, const double*, double);
 };
 
+/// xoshiro256** (Blackman & Vigna 2018), seeded through splitmix64: a fast, well-tested 64-bit
+/// generator whose stream is the same on every platform (std::mt19937_64 cost half the swarm's
+/// time here).
+class Xoshiro256 {
+ public:
+  explicit Xoshiro256(std::uint64_t seed = 0) { reseed(seed); }
+  void reseed(std::uint64_t seed) {
+    for (auto& word : s_) {  // splitmix64
+      seed += 0x9E3779B97F4A7C15ull;
+      std::uint64_t z = seed;
+      z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+      z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+      word = z ^ (z >> 31);
+    }
+  }
+  std::uint64_t operator()() {
+    const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
+    const std::uint64_t t = s_[1] << 17;
+    s_[2] ^= s_[0];
+    s_[3] ^= s_[1];
+    s_[1] ^= s_[2];
+    s_[0] ^= s_[3];
+    s_[2] ^= t;
+    s_[3] = rotl(s_[3], 45);
+    return result;
+  }
+
+ private:
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t s_[4];
+};
+
 /// The swarm: buffers for `particles` x `dimension` positions, velocities and personal bests,
 /// allocated once at construction. Each `minimize()` continues the random stream, so a sequence
 /// of runs is reproducible from the seed; `reseed()` restarts it.
@@ -162,7 +193,7 @@ class ParticleSwarm {
   int dimension_;
   PsoOptions options_;
   double chi_{1.0};  // constriction factor (1 for the other variants)
-  std::mt19937_64 rng_;
+  Xoshiro256 rng_;
   std::vector<double> x_, v_, p_, p_fitness_, global_best_, vmax_;
   PsoResult result_;
 };

@@ -83,15 +83,20 @@ struct PsoParams {
   Integration integration{Integration::ExactArc};
   /// Check collisions continuously along the predicted motion (conservative advancement, see
   /// LocalClearance::check_arc), not only at its end (paper: the end pose only). The check follows
-  /// the exact arc of the held command, also when the prediction integrates with Euler.
+  /// the exact arc of the held command, also when the prediction integrates with Euler; every
+  /// checked pose keeps the safety margin, the pose after one period (where the chair will be)
+  /// always among them, and between them the clearance stays above half of it (that slack halves
+  /// the work along obstacles); an arc skimming an obstacle for the whole horizon within a few
+  /// centimetres of the margin counts as colliding (query budget).
   bool check_arc{true};
   /// Influence distance d_i [m]: with a finite value the clearance term is saturated,
   /// alpha3 (1/rho - 1/d_i) for rho < d_i and 0 beyond, so far obstacles cost nothing and only
   /// obstacles within reach + d_i are gathered. Infinity: the paper's alpha3 / rho against every
   /// obstacle of the world.
   double influence_distance{1.0};
-  /// Predicted clearance at or below which a command counts as colliding [m] (paper: 0). Shrinks
-  /// automatically when the chair is already closer, so it can always move away.
+  /// Predicted clearance at or below which a command counts as colliding [m] (paper: 0). When the
+  /// chair is already closer, the current clearance takes its place: it can move away or along,
+  /// never closer.
   double safety_margin{0.05};
   /// Weight of the bearing error [1/rad] (not in the paper; 0 turns it off): |angle from the
   /// chair's position to the way-point - predicted heading|. Without it a way-point beside or

@@ -72,13 +72,18 @@ struct HeapKey {
   bool operator==(const HeapKey& o) const { return k1 == o.k1 && k2 == o.k2; }
 };
 
-/// D* Lite's queue U: entries (key [k1; k2], vertex, tag) in exact lexicographic key order. A
-/// radix heap over the 128-bit key (k1, k2): bucket b holds the entries whose key first differs
-/// from the last minimum at bit b (counting k2's bits as 1..64 and k1's as 65..128), so entries
-/// in bucket 0 share the minimum key exactly. Within one ComputeShortestPath() the keys taken out
-/// are nondecreasing (Koenig & Likhachev 2002), which is what a radix heap needs; a push below
-/// the current minimum (after the map or the start changed) is still handled exactly, by
-/// re-bucketing everything at the next top(), an O(n) step that happens about once per plan.
+/// D* Lite's queue U: entries (key [k1; k2], vertex, tag) in exact lexicographic key order.
+///
+/// A radix heap over the 128-bit key (k1, k2): bucket b >= 1 holds the entries whose key first
+/// differs from `bound_` at bit b (k2's bits counting 1..64, k1's 65..128), so lower buckets hold
+/// lower keys. The entries at or below `bound_` form the `run_`, sorted, which pop() takes from.
+/// When the run is empty, the lowest non-empty bucket becomes the next run: sorted outright when
+/// small (D* Lite's keys are nearly all distinct, so buckets near the minimum hold a handful),
+/// else split by its minimum in the radix-heap way. Within one ComputeShortestPath() the keys
+/// taken out are nondecreasing (Koenig & Likhachev 2002), so pushes land above the run or inside
+/// it (a short sorted insert). A push below the current minimum (after the map or the start
+/// changed) still comes out in exact order: into the run while that is short, otherwise held
+/// aside and merged by re-bucketing everything at the next top(), about once per plan.
 class KeyQueue {
  public:
   struct Entry {
@@ -94,30 +99,32 @@ class KeyQueue {
   std::size_t size() const { return size_; }
 
   void push(const HeapKey& key, int v, int tag) {
-    if (key < last_) {
-      below_.emplace_back(key, v, tag);
-    } else {
+    ++size_;
+    if (bound_ < key) {
       const int b = bucket_of(key);
       buckets_[b].emplace_back(key, v, tag);
-      lowest_ = b > 0 && b < lowest_ ? b : lowest_;
+      lowest_ = b < lowest_ ? b : lowest_;
+    } else if (run_.size() < kRunMax) {
+      insert_into_run(Entry(key, v, tag));
+    } else {
+      aside_.emplace_back(key, v, tag);
     }
-    ++size_;
   }
 
   /// An entry with the smallest key (the queue must not be empty).
   const Entry& top() {
-    if (!below_.empty()) rebase();
-    if (buckets_[0].empty()) refill();
-    return buckets_[0].back();
+    if (!aside_.empty()) rebase();
+    if (run_.empty()) refill();
+    return run_.back();
   }
 
   /// Removes the entry top() returned.
   void pop() {
-    buckets_[0].pop_back();
+    run_.pop_back();
     --size_;
   }
 
-  /// Keeps only the entries `keep(entry)` accepts.
+  /// Keeps only the entries `keep(entry)` accepts (order and buckets stay valid).
   template <class Keep>
   void compact(Keep&& keep) {
     auto filter = [&](std::vector<Entry>& v) {
@@ -128,77 +135,106 @@ class KeyQueue {
       v.erase(v.begin() + static_cast<std::ptrdiff_t>(out), v.end());
       return v.size();
     };
-    size_ = filter(below_);
+    size_ = filter(aside_) + filter(run_);
     lowest_ = kBuckets;
-    for (int b = 0; b < kBuckets; ++b) {
+    for (int b = 1; b < kBuckets; ++b) {
       const std::size_t n = filter(buckets_[b]);
-      if (n && b > 0 && b < lowest_) lowest_ = b;
+      if (n && b < lowest_) lowest_ = b;
       size_ += n;
     }
   }
 
   /// Bytes held by the entry buffers (their capacity).
   std::size_t memory_bytes() const {
-    std::size_t n = below_.capacity();
+    std::size_t n = aside_.capacity() + run_.capacity();
     for (const auto& b : buckets_) n += b.capacity();
     return n * sizeof(Entry);
   }
 
  private:
   static constexpr int kBuckets = 129;
+  static constexpr std::size_t kSortBelow = 48;  // a bucket this small is sorted, not split
+  static constexpr std::size_t kRunMax = 128;    // beyond this, pushes into the run wait aside
 
+  // For a key above bound_: the highest bit where they differ (1..128).
   int bucket_of(const HeapKey& key) const {
     const std::uint64_t hi =
-        static_cast<std::uint64_t>(key.k1) ^ static_cast<std::uint64_t>(last_.k1);
+        static_cast<std::uint64_t>(key.k1) ^ static_cast<std::uint64_t>(bound_.k1);
     if (hi) return 128 - __builtin_clzll(hi);
     const std::uint64_t lo =
-        static_cast<std::uint64_t>(key.k2) ^ static_cast<std::uint64_t>(last_.k2);
-    return lo ? 64 - __builtin_clzll(lo) : 0;
+        static_cast<std::uint64_t>(key.k2) ^ static_cast<std::uint64_t>(bound_.k2);
+    return 64 - __builtin_clzll(lo);
   }
 
-  // Moves `from`'s entries to the buckets for the new minimum `last_`.
-  void scatter(std::vector<Entry>& from) {
-    for (const Entry& e : from) {
-      const int b = bucket_of(e.key);
-      buckets_[b].push_back(e);
-      lowest_ = b > 0 && b < lowest_ ? b : lowest_;
+  // run_ is sorted by decreasing key, so its back is the minimum.
+  void insert_into_run(const Entry& e) {
+    run_.push_back(e);
+    std::size_t i = run_.size() - 1;
+    while (i > 0 && run_[i - 1].key < e.key) {
+      run_[i] = run_[i - 1];
+      --i;
     }
-    from.clear();
+    run_[i] = e;
   }
 
-  // Bucket 0 is empty: the smallest key of the first non-empty bucket becomes the minimum.
+  static void sort_decreasing(std::vector<Entry>& v) {
+    std::sort(v.begin(), v.end(), [](const Entry& a, const Entry& b) { return b.key < a.key; });
+  }
+
+  // The run is empty: the lowest non-empty bucket supplies the next one. Any key of bucket i
+  // makes a valid new bound for the buckets above i (they still differ from it first at their
+  // own bit), and the max of bucket i bounds everything in it.
   void refill() {
-    // No bucket below lowest_ holds anything (bucket 0 aside); a cheap hint instead of a bitmask
-    // kept up to date on every push.
     int i = lowest_;
     while (buckets_[i].empty()) ++i;
     std::vector<Entry>& from = buckets_[i];
+    lowest_ = i + 1;
+    if (from.size() <= kSortBelow) {
+      sort_decreasing(from);
+      bound_ = from.front().key;
+      run_.swap(from);
+      return;
+    }
     HeapKey lo = from.front().key;
     for (const Entry& e : from) lo = e.key < lo ? e.key : lo;
-    last_ = lo;
-    lowest_ = i + 1;
-    // Every entry of bucket i lands in a lower bucket, so `from` is not appended to meanwhile.
-    scatter(from);
+    bound_ = lo;
+    // Every entry of bucket i lands in the run or a lower bucket, so `from` is not appended to.
+    for (const Entry& e : from) place(e);
+    from.clear();
   }
 
-  // Some entries lie below the current minimum: restart the buckets from the overall minimum.
+  void place(const Entry& e) {
+    if (bound_ < e.key) {
+      const int b = bucket_of(e.key);
+      buckets_[b].push_back(e);
+      lowest_ = b < lowest_ ? b : lowest_;
+    } else {
+      run_.push_back(e);  // equal to bound_, the minimum: no order needed among them
+    }
+  }
+
+  // Entries wait aside: restart from the overall minimum.
   void rebase() {
-    std::vector<Entry>& all = below_;
-    for (int b = 0; b < kBuckets; ++b) {
+    std::vector<Entry>& all = aside_;
+    all.insert(all.end(), run_.begin(), run_.end());
+    run_.clear();
+    for (int b = 1; b < kBuckets; ++b) {
       all.insert(all.end(), buckets_[b].begin(), buckets_[b].end());
       buckets_[b].clear();
     }
     lowest_ = kBuckets;
     HeapKey lo = all.front().key;
     for (const Entry& e : all) lo = e.key < lo ? e.key : lo;
-    last_ = lo;
-    scatter(all);
+    bound_ = lo;
+    for (const Entry& e : all) place(e);
+    all.clear();
   }
 
-  std::vector<Entry> below_;              // pushed below last_, awaiting a rebase
-  std::vector<Entry> buckets_[kBuckets];  // see the class comment
-  int lowest_{kBuckets};                  // no bucket in 1..lowest_-1 holds an entry
-  HeapKey last_{};
+  std::vector<Entry> aside_;              // pushed below the run while it was full
+  std::vector<Entry> run_;                // keys <= bound_, by decreasing key
+  std::vector<Entry> buckets_[kBuckets];  // keys > bound_, see the class comment (0 unused)
+  int lowest_{kBuckets};                  // buckets 1..lowest_-1 are empty
+  HeapKey bound_{};
   std::size_t size_{0};
 };
 

@@ -12,6 +12,9 @@
 #include "chairnav/pso.hpp"
 
 // Counts heap allocations so a test can check that minimize() allocates nothing.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
+#endif
 namespace {
 std::atomic<long> g_allocations{0};
 }

@@ -9,9 +9,16 @@
 ///    T the prediction time (dt for the paper);
 ///  - rho [m]: the paper writes "distance from the current position of the wheelchair to the
 ///    nearest obstacle", which would be the same for every particle and so could not steer; we
-///    use the clearance of the chair's footprint at the *predicted* pose (the exact
-///    footprint-to-obstacle distance World::clearance computes with FCL, against the perceived
-///    obstacles). A predicted collision (rho <= safety_margin) has infinite fitness.
+///    use the clearance of the chair's footprint at the *predicted* pose against the perceived
+///    obstacles: the exact footprint-to-obstacle distance World::clearance computes with FCL,
+///    here in closed form by default (ClearanceBackend::Analytic, checked against FCL to 1e-6 m
+///    in the tests, ~10x cheaper) or by FCL itself (ClearanceBackend::Fcl, through
+///    ClearanceQuery). A predicted collision (rho <= safety_margin) has infinite fitness.
+///
+/// Per control step: the obstacles the chair can reach within the horizon plus the influence
+/// distance are gathered once; each fitness call then evaluates the cheap terms first and skips
+/// the clearance and arc checks when the particle cannot beat its personal best anyway (exact:
+/// the swarm's run is unchanged, see ObjectiveRef).
 ///
 /// Note on the paper's exact formula: with Eq. (8) over one period the predicted position does
 /// not depend on w at all, so d_f cannot turn the chair toward a way-point and |dtheta_f| always

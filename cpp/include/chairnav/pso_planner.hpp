@@ -12,8 +12,9 @@
 ///    use the clearance of the chair's footprint at the *predicted* pose against the perceived
 ///    obstacles: the exact footprint-to-obstacle distance World::clearance computes with FCL,
 ///    here in closed form by default (ClearanceBackend::Analytic, checked against FCL to 1e-6 m
-///    in the tests, ~10x cheaper) or by FCL itself (ClearanceBackend::Fcl, through
-///    ClearanceQuery). A predicted collision (rho <= safety_margin) has infinite fitness.
+///    in the tests; the control step ~6x faster at 1000 obstacles in the benchmark) or by FCL
+///    itself (ClearanceBackend::Fcl, through ClearanceQuery). A predicted collision
+///    (rho <= safety_margin) has infinite fitness.
 ///
 /// Per control step: the obstacles the chair can reach within the horizon plus the influence
 /// distance are gathered once; each fitness call then evaluates the cheap terms first and skips

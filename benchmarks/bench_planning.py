@@ -96,11 +96,16 @@ def bench_size(n: int, args) -> dict:
     )
     out.update(astar_s=t_astar, astar_expanded=exp_a, cost=cost_a)
 
-    def first_plan():
-        p = cn.DStarLite(grid, start=start, goal=goal)
-        return p, p.plan()
-
-    t_dstar, (planner, path) = best_time(first_plan, args.repeats)
+    # Each repeat frees the previous planner first: with two alive at once every construction
+    # would pay fresh page faults that A*, whose buffers are freed and reused between calls,
+    # does not, and the two would no longer be timed alike.
+    t_dstar, planner = math.inf, None
+    for _ in range(args.repeats):
+        planner = None
+        t0 = time.perf_counter()
+        planner = cn.DStarLite(grid, start=start, goal=goal)
+        path = planner.plan()
+        t_dstar = min(t_dstar, time.perf_counter() - t0)
     assert abs(planner.path_cost - cost_a) < 1e-9, (planner.path_cost, cost_a)
     out.update(dstar_s=t_dstar, dstar_expanded=planner.expanded)
     out["memory_first"] = planner.memory_bytes

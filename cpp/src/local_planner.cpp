@@ -135,7 +135,6 @@ struct LocalClearance::Impl {
   std::vector<Vec2> vertices;  // CCW
   std::vector<Vec2> normals;   // normals[i]: outward unit normal of edge vertices[i] -> [i + 1]
   std::unique_ptr<ClearanceQuery> fcl;  // Fcl backend
-  std::vector<int> fcl_indices;
 
   // Footprint geometry at one pose.
   struct Frame {
@@ -278,7 +277,6 @@ void LocalClearance::gather(const World& world, const Aabb2& region, const Vec2&
       }
     }
     m.fcl->gather(world, r);
-    world.query_region(r, ObstacleFilter::All, m.fcl_indices);
     return;
   }
   m.shapes.clear();
@@ -336,7 +334,7 @@ double LocalClearance::sweep_rate(double v, double w) const {
 }
 
 std::size_t LocalClearance::gathered() const {
-  return backend_ == ClearanceBackend::Fcl ? impl_->fcl_indices.size() : impl_->shapes.size();
+  return backend_ == ClearanceBackend::Fcl ? impl_->fcl->indices().size() : impl_->shapes.size();
 }
 
 int LocalClearance::obstacle_index(std::size_t k) const {
@@ -344,7 +342,7 @@ int LocalClearance::obstacle_index(std::size_t k) const {
     throw InvalidArgument("gathered obstacle " + std::to_string(k) + " is out of range for " +
                           std::to_string(gathered()) + " gathered");
   }
-  return backend_ == ClearanceBackend::Fcl ? impl_->fcl_indices[k] : impl_->shapes[k].index;
+  return backend_ == ClearanceBackend::Fcl ? impl_->fcl->indices()[k] : impl_->shapes[k].index;
 }
 
 double LocalClearance::clearance(const Pose2& pose, double cap) const {

@@ -200,6 +200,14 @@ double pair_distance(const fcl::CollisionGeometryd* a, const fcl::Transform3d& t
                      const fcl::CollisionGeometryd* b, const fcl::Transform3d& tb,
                      const fcl::DistanceRequestd& req, fcl::DistanceResultd& res) {
   res.clear();
+  if (a->getNodeType() == fcl::GEOM_BOX && b->getNodeType() == fcl::GEOM_BOX) {
+    // Box-box has no closed form in FCL 0.7; its signed-distance GJK is ~35% cheaper than the
+    // unsigned one here and measures the penetration itself (no EPA trouble for boxes).
+    fcl::DistanceRequestd signed_req = req;
+    signed_req.enable_signed_distance = true;
+    fcl::distance(a, ta, b, tb, signed_req, res);
+    return res.min_distance;
+  }
   fcl::distance(a, ta, b, tb, req, res);
   if (res.min_distance > 0.0) return res.min_distance;
   fcl::CollisionRequestd creq(1, /*enable_contact=*/true);
@@ -485,17 +493,38 @@ void World::query_region(const Aabb2& region, ObstacleFilter filter, std::vector
 // ClearanceQuery
 
 struct ClearanceQuery::Impl {
+  struct Candidate {
+    int index;     // obstacle index in the world
+    Vec2 center;   // centre of the obstacle's bounding disc [m]
+    double bound;  // radius of the obstacle's bounding disc [m]
+    double key;    // |center - anchor| - bound: sorted ascending
+    bool box;      // a box: the separating-axis bound below applies
+    Vec2 axis;     // the box's x axis (cos, sin)
+    Vec2 half;     // the box's half sizes [m]
+  };
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  fcl::DistanceRequestd request = distance_request(false);
+  // FCL's own GJK (GST_INDEP) keeps its simplex on the stack; libccd's allocates its shape
+  // wrappers on every call, which the allocation-free planner step cannot afford.
+  fcl::DistanceRequestd request = [] {
+    fcl::DistanceRequestd r = distance_request(false);
+    r.gjk_solver_type = fcl::GST_INDEP;
+    return r;
+  }();
   const World* world{nullptr};
-  std::vector<int> indices;
-  std::vector<Aabb2> boxes;
-  mutable std::vector<double> bounds;  // scratch: lower bound per gathered obstacle
+  Vec2 anchor{0.0, 0.0};
+  std::vector<int> indices;  // broadphase output, then nearest first
+  std::vector<Candidate> candidates;
+  // The broadphase query object, re-posed for each gather() instead of allocated.
+  std::shared_ptr<fcl::Boxd> region_box = std::make_shared<fcl::Boxd>(1.0, 1.0, kObstacleHeight);
+  std::unique_ptr<fcl::CollisionObjectd> region_object =
+      std::make_unique<fcl::CollisionObjectd>(region_box);
 };
 
 ClearanceQuery::ClearanceQuery(const Footprint& footprint, ObstacleFilter filter)
     : footprint_(footprint), filter_(filter), impl_(std::make_unique<Impl>()) {
   impl_->geometry = footprint_geometry(footprint);
+  impl_->indices.reserve(64);
+  impl_->candidates.reserve(64);
 }
 
 ClearanceQuery::~ClearanceQuery() = default;
@@ -503,39 +532,89 @@ ClearanceQuery::ClearanceQuery(ClearanceQuery&&) noexcept = default;
 ClearanceQuery& ClearanceQuery::operator=(ClearanceQuery&&) noexcept = default;
 
 void ClearanceQuery::gather(const World& world, const Aabb2& region) {
-  impl_->world = &world;
-  world.query_region(region, filter_, impl_->indices);
-  impl_->boxes.clear();
-  for (int i : impl_->indices) impl_->boxes.push_back(world.obstacles()[i].aabb);
-  impl_->bounds.resize(impl_->indices.size());
+  check_point(region.min, "region min");
+  check_point(region.max, "region max");
+  Impl& m = *impl_;
+  m.world = &world;
+  m.anchor = 0.5 * (region.min + region.max);
+  m.indices.clear();
+  m.candidates.clear();
+  const auto& mgr = world.impl_->manager(filter_);
+  if (mgr.empty()) return;
+  const Vec2 size = (region.max - region.min).cwiseMax(Vec2(1e-9, 1e-9));
+  m.region_box->side << size.x(), size.y(), kObstacleHeight;
+  m.region_box->computeLocalAABB();
+  m.region_object->setTransform(planar_transform(m.anchor, 0.0));
+  m.region_object->computeAABB();
+  RegionData data{m.region_object.get(), &m.indices};
+  const_cast<fcl::DynamicAABBTreeCollisionManagerd&>(mgr).collide(m.region_object.get(), &data,
+                                                                  region_callback);
+  std::sort(m.indices.begin(), m.indices.end());  // deterministic whatever the tree's shape
+  for (int i : m.indices) {
+    const Obstacle& o = world.obstacles()[i];
+    double bound = o.radius;
+    for (const auto& v : o.vertices) bound = std::max(bound, (v - o.center).norm());
+    const bool box = o.shape == Obstacle::Shape::Box;
+    m.candidates.push_back({i, o.center, bound, (o.center - m.anchor).norm() - bound, box,
+                            Vec2(std::cos(o.angle), std::sin(o.angle)), 0.5 * o.size});
+  }
+  // Nearest first: a query can stop at the first candidate that provably cannot be nearer.
+  std::sort(m.candidates.begin(), m.candidates.end(), [](const auto& a, const auto& b) {
+    return a.key < b.key || (a.key == b.key && a.index < b.index);
+  });
+  for (std::size_t k = 0; k < m.candidates.size(); ++k) m.indices[k] = m.candidates[k].index;
 }
 
-std::size_t ClearanceQuery::gathered() const { return impl_->indices.size(); }
+std::size_t ClearanceQuery::gathered() const { return impl_->candidates.size(); }
+
+const std::vector<int>& ClearanceQuery::indices() const { return impl_->indices; }
 
 double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
-  const std::size_t n = impl_->indices.size();
-  if (n == 0) return kInf;
-  // Lower bound per obstacle: distance from the footprint's bounding disc to the obstacle's box.
+  const Impl& m = *impl_;
+  if (m.candidates.empty()) return kInf;
   const Vec2 c = footprint_.center(pose);
-  const double r = footprint_.circumradius();
-  std::size_t first = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    impl_->bounds[k] = point_aabb_distance(c, impl_->boxes[k]) - r;
-    if (impl_->bounds[k] < impl_->bounds[first]) first = k;
-  }
-  if (impl_->bounds[first] >= cap) return kInf;
+  const bool disc = footprint_.shape() == Footprint::Shape::Circle;
+  const double rf = footprint_.circumradius();
+  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
+  const double hl = 0.5 * footprint_.length(), hw = 0.5 * footprint_.width();
+  // |center - anchor| >= key + bound - |c - anchor|, so once key - shift reaches the best
+  // distance no later candidate can be nearer (triangle inequality through the anchor).
+  const double shift = (c - m.anchor).norm() + rf;
   const fcl::Transform3d tf = footprint_transform(footprint_, pose);
-  const auto& objects = impl_->world->impl_->objects;
-  double best = kInf;
-  auto visit = [&](std::size_t k) {
-    fcl::DistanceResultd res;
-    const auto& obj = *objects[impl_->indices[k]];
-    best = std::min(best, pair_distance(impl_->geometry.get(), tf, obj.collisionGeometry().get(),
-                                        obj.getTransform(), impl_->request, res));
-  };
-  visit(first);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (k != first && impl_->bounds[k] < std::min(best, cap)) visit(k);
+  const auto& objects = m.world->impl_->objects;
+  double best = cap;
+  fcl::DistanceResultd res;
+  for (const auto& cand : m.candidates) {
+    if (cand.key - shift >= best) break;
+    // Lower bound: the obstacle's bounding disc against the footprint itself.
+    const Vec2 d = cand.center - c;
+    double lb;
+    if (disc) {
+      lb = d.norm() - footprint_.radius() - cand.bound;
+    } else {
+      const double lx = std::max(std::abs(ct * d.x() + st * d.y()) - hl, 0.0);
+      const double ly = std::max(std::abs(-st * d.x() + ct * d.y()) - hw, 0.0);
+      lb = std::hypot(lx, ly) - cand.bound;
+      if (cand.box && lb < best) {
+        // Separating-axis gap of the two rectangles: a lower bound on their distance that is
+        // exact when the nearest features face each other, much tighter than bounding discs.
+        const Vec2 u(ct, st), v(-st, ct);
+        const Vec2& p = cand.axis;
+        const Vec2 q(-p.y(), p.x());
+        for (const Vec2& n : {u, v, p, q}) {
+          const double ra = hl * std::abs(n.dot(u)) + hw * std::abs(n.dot(v));
+          const double rb = cand.half.x() * std::abs(n.dot(p)) + cand.half.y() * std::abs(n.dot(q));
+          lb = std::max(lb, std::abs(n.dot(d)) - ra - rb);
+        }
+      }
+    }
+    if (lb >= best) continue;
+    const auto& obj = *objects[cand.index];
+    res.clear();
+    fcl::distance(m.geometry.get(), tf, obj.collisionGeometry().get(), obj.getTransform(),
+                  m.request, res);
+    if (res.min_distance <= 0.0) return 0.0;  // contact: the depth is not measured here
+    best = std::min(best, res.min_distance);
   }
   return best < cap ? best : kInf;
 }

@@ -226,9 +226,9 @@ TEST(World, ClearanceQueryAgreesWithWorldClearance) {
       const double ref = w.clearance(fp, p);
       const double got = q.clearance(p);
       if (ref > 0) {
-        EXPECT_NEAR(got, ref, 1e-9);
+        EXPECT_NEAR(got, ref, 1e-6);
       } else {
-        EXPECT_LE(got, 0.0);
+        EXPECT_EQ(got, 0.0);
       }
       const double capped = q.clearance(p, 0.5);
       if (ref < 0.5 - 1e-9) EXPECT_NEAR(capped, got, 1e-8);

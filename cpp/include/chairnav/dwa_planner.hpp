@@ -44,7 +44,7 @@ struct DwaParams {
   double braking_deceleration{1.0};
   double safety_margin{0.05};  ///< clearance that counts as contact [m] (as PsoParams's)
   /// Distance computation: closed-form (default) or the foundation's FCL ClearanceQuery.
-  ClearanceBackend clearance_backend{ClearanceBackend::Analytic};
+  ClearanceBackend clearance_backend{ClearanceBackend::Fcl};
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;

@@ -83,10 +83,11 @@ struct CommandWindow {
 enum class ClearanceBackend {
   /// Closed-form exact planar distances (disc or rectangle footprint against box, disc and convex
   /// polygon obstacles): the same value World::clearance gets from FCL (the tests check they
-  /// agree to 1e-6 m), 10-100x cheaper than FCL 0.7's signed-distance path, allocation-free.
+  /// agree to 1e-6 m); an option, and the cross-check of the FCL path.
   Analytic,
-  /// The foundation's FCL path: ClearanceQuery (exact FCL pair queries against the gathered
-  /// obstacles) and World::distance_to. The reference; slower, and gathering allocates.
+  /// The default: FCL through ClearanceQuery (exact FCL pair queries, the cheapest exact shape
+  /// pair for the footprint, against the gathered obstacles, nearest first) and
+  /// World::distance_to.
   Fcl,
 };
 
@@ -112,7 +113,7 @@ struct ArcCheck {
 class LocalClearance {
  public:
   explicit LocalClearance(const Footprint& footprint,
-                          ClearanceBackend backend = ClearanceBackend::Analytic);
+                          ClearanceBackend backend = ClearanceBackend::Fcl);
   ~LocalClearance();
   LocalClearance(LocalClearance&&) noexcept;
   LocalClearance& operator=(LocalClearance&&) noexcept;

@@ -30,7 +30,7 @@ struct PotentialFieldParams {
   /// paper's constant v). Useful for the final goal.
   double slow_down_radius{0.0};
   /// Distance computation: closed-form (default) or FCL (World::distance_to).
-  ClearanceBackend clearance_backend{ClearanceBackend::Analytic};
+  ClearanceBackend clearance_backend{ClearanceBackend::Fcl};
 
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;

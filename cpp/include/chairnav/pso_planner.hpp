@@ -10,11 +10,11 @@
 ///  - rho [m]: the paper writes "distance from the current position of the wheelchair to the
 ///    nearest obstacle", which would be the same for every particle and so could not steer; we
 ///    use the clearance of the chair's footprint at the *predicted* pose against the perceived
-///    obstacles: the exact footprint-to-obstacle distance World::clearance computes with FCL,
-///    here in closed form by default (ClearanceBackend::Analytic, checked against FCL to 1e-6 m
-///    in the tests; the control step ~6x faster at 1000 obstacles in the benchmark) or by FCL
-///    itself (ClearanceBackend::Fcl, through ClearanceQuery). A predicted collision
-///    (rho <= safety_margin) has infinite fitness.
+///    obstacles: the exact footprint-to-obstacle distance, by FCL through ClearanceQuery by
+///    default (ClearanceBackend::Fcl), or optionally in closed form (ClearanceBackend::Analytic,
+///    checked against FCL to 1e-6 m in the tests; faster at 1000 obstacles, see
+///    benchmarks/bench_control_step.py). A predicted collision (rho <= safety_margin) has
+///    infinite fitness.
 ///
 /// Per control step: the obstacles the chair can reach within the horizon plus the influence
 /// distance are gathered once; each fitness call then evaluates the cheap terms first and skips
@@ -121,7 +121,7 @@ struct PsoParams {
   double comfort_max_dv{std::numeric_limits<double>::infinity()};
   double comfort_max_dw{0.3};  ///< [rad/s] per step (3 rad/s^2 at dt = 0.1 s)
   /// Distance computation: closed-form (default) or the foundation's FCL ClearanceQuery.
-  ClearanceBackend clearance_backend{ClearanceBackend::Analytic};
+  ClearanceBackend clearance_backend{ClearanceBackend::Fcl};
 
   /// The paper's planner exactly: Eq. (4) without inertia (c1 = c2 = 1), Eq. (8) one Euler
   /// period, Eq. (10) with alpha3 / rho against every obstacle, no option beyond the paper;
@@ -146,8 +146,7 @@ struct PsoCandidate {
 };
 
 /// The paper's PSO motion planner (Section 3, Eqs. (4)-(10)). Allocates nothing per compute()
-/// after construction with the Analytic clearance backend (unless more obstacles are gathered
-/// than ever before).
+/// after construction (unless more obstacles are gathered than ever before).
 class PsoPlanner : public LocalPlanner {
  public:
   /// Throws InvalidArgument for bad parameters.

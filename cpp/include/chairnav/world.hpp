@@ -127,8 +127,12 @@ class ClearanceQuery {
   void gather(const World& world, const Aabb2& region);
   /// Number of obstacles gathered.
   std::size_t gathered() const;
-  /// Clearance [m] at `pose` to the gathered obstacles; +infinity when none is closer than
-  /// `cap` [m] (obstacles provably farther than `cap` are skipped).
+  /// World indices of the gathered obstacles, nearest first (by bounding-disc distance to the
+  /// region's centre; ties by index).
+  const std::vector<int>& indices() const;
+  /// Clearance [m] at `pose` to the gathered obstacles: exactly 0 on contact (the penetration
+  /// depth is not measured; World::nearest does that), +infinity when none is closer than
+  /// `cap` [m] (obstacles provably farther than `cap` are skipped). Allocates nothing.
   double clearance(const Pose2& pose,
                    double cap = std::numeric_limits<double>::infinity()) const;
 

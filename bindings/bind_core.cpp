@@ -358,7 +358,26 @@ void bind_core(py::module_& m) {
       .def_readwrite("max_linear_velocity", &UnicycleLimits::max_linear_velocity, "[m/s]")
       .def_readwrite("max_angular_velocity", &UnicycleLimits::max_angular_velocity, "[rad/s]")
       .def_readwrite("max_linear_acceleration", &UnicycleLimits::max_linear_acceleration, "[m/s^2]")
-      .def_readwrite("max_angular_acceleration", &UnicycleLimits::max_angular_acceleration, "[rad/s^2]");
+      .def_readwrite("max_angular_acceleration", &UnicycleLimits::max_angular_acceleration, "[rad/s^2]")
+      .def("__repr__", [](const UnicycleLimits& l) {
+        // A valid Python expression, so that stubs and reprs of defaults can be evaluated.
+        auto num = [](double x) { return std::isinf(x) ? std::string("math.inf") : detail::fmt(x); };
+        return "UnicycleLimits(max_linear_velocity=" + num(l.max_linear_velocity) +
+               ", max_angular_velocity=" + num(l.max_angular_velocity) +
+               ", max_linear_acceleration=" + num(l.max_linear_acceleration) +
+               ", max_angular_acceleration=" + num(l.max_angular_acceleration) + ")";
+      })
+      .def(py::pickle(
+          [](const UnicycleLimits& l) {
+            return py::make_tuple(l.max_linear_velocity, l.max_angular_velocity,
+                                  l.max_linear_acceleration, l.max_angular_acceleration);
+          },
+          [](py::tuple t) {
+            UnicycleLimits l{t[0].cast<double>(), t[1].cast<double>(), t[2].cast<double>(),
+                             t[3].cast<double>()};
+            l.validate();
+            return l;
+          }));
 
   py::enum_<Integration>(m, "Integration")
       .value("EULER", Integration::Euler)

@@ -338,7 +338,7 @@ void bind_local(py::module_& m) {
       .def(py::init([](const Footprint& fp, const std::string& backend) {
              return LocalClearance(fp, backend_from(backend));
            }),
-           py::arg("footprint"), py::arg("clearance_backend") = "analytic")
+           py::arg("footprint"), py::arg("clearance_backend") = "fcl")
       .def(
           "gather",
           [](const py::object& self, const py::object& world, double radius,

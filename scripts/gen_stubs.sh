@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 python=${PYTHON:-.venv/bin/python}
 tmp=$(mktemp -d)
-"$python" -m pybind11_stubgen chairnav._core --numpy-array-use-type-var -o "$tmp" >/dev/null
+"$python" -m pybind11_stubgen chairnav._core --numpy-array-use-type-var \
+  --enum-class-locations "Integration:chairnav._core" -o "$tmp" >/dev/null
 cp "$tmp/chairnav/_core.pyi" python/chairnav/_core.pyi
 rm -rf "$tmp"
 echo "wrote python/chairnav/_core.pyi"

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['Command', 'DistanceResult', 'Footprint', 'Integration', 'Obstacle', 'OccupancyGrid', 'Pose2', 'RayHit', 'Unicycle', 'UnicycleLimits', 'World', 'angle_difference', 'wrap_angle']
+__all__: list[str] = ['ArcCheck', 'Command', 'CommandWindow', 'DStarLite', 'DistanceResult', 'DwaParams', 'DwaPlanner', 'Footprint', 'Integration', 'LocalClearance', 'LocalPlanner', 'Metrics', 'Navigator', 'NavigatorParams', 'Obstacle', 'OccupancyGrid', 'ParticleSwarm', 'PlannerDiagnostics', 'Pose2', 'PotentialFieldParams', 'PotentialFieldPlanner', 'PsoCandidate', 'PsoOptions', 'PsoParams', 'PsoPlanner', 'PsoResult', 'RangeSensor', 'RayHit', 'Scan', 'SensorParams', 'Unicycle', 'UnicycleLimits', 'World', 'angle_difference', 'astar', 'compute_metrics', 'line_of_sight', 'waypoints', 'wrap_angle']
 class Pose2:
     """
     Planar pose of the chair's reference point (axle centre).
@@ -435,10 +435,16 @@ class UnicycleLimits:
     """
     Velocity and comfort limits, Eq. (3).
     """
+    def __getstate__(self) -> tuple[float, float, float, float]:
+        ...
     def __init__(self, max_linear_velocity: typing.SupportsFloat | typing.SupportsIndex = 0.8, max_angular_velocity: typing.SupportsFloat | typing.SupportsIndex = 1.5, max_linear_acceleration: typing.SupportsFloat | typing.SupportsIndex = ..., max_angular_acceleration: typing.SupportsFloat | typing.SupportsIndex = ...) -> None:
         """
         v_max [m/s], w_max [rad/s], a_max [m/s^2], alpha_max [rad/s^2] (inf = off).
         """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: tuple) -> None:
+        ...
     @property
     def max_angular_acceleration(self) -> float:
         """
@@ -547,9 +553,1415 @@ class Unicycle:
     @property
     def limits(self) -> UnicycleLimits:
         ...
+class DStarLite:
+    """
+    Incremental grid planner: D* Lite (Koenig & Likhachev 2002, optimised version of Fig. 4).
+    
+    8-connected moves costing 1 and sqrt(2) cells, no corner cutting (a diagonal needs both cells beside
+    it free), octile heuristic. After ``update_cells`` / ``move_start`` the next ``plan()`` repairs the
+    previous search instead of starting over.
+    
+    Parameters
+    ----------
+    blocked : OccupancyGrid or array_like, shape (rows, cols)
+        The configuration-space grid; for an array, nonzero means blocked.
+    start, goal : tuple[int, int]
+        (row, col) cells; outside the grid or blocked raises ValueError naming the cell.
+    """
+    def __copy__(self) -> DStarLite:
+        ...
+    def __deepcopy__(self, memo: dict) -> DStarLite:
+        ...
+    @typing.overload
+    def __init__(self, blocked: OccupancyGrid, start: tuple[int, int], goal: tuple[int, int]) -> None:
+        ...
+    @typing.overload
+    def __init__(self, blocked: typing.Any, start: tuple[int, int], goal: tuple[int, int]) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def move_start(self, start: tuple[int, int]) -> None:
+        """
+        The chair moved to ``start`` (row, col); the next ``plan()`` reuses the search. Out of bounds raises ValueError; a blocked cell is accepted (no path).
+        """
+    def plan(self) -> list[tuple[int, int]]:
+        """
+        The optimal path, start..goal inclusive, as (row, col) tuples; ``[]`` when the goal is unreachable
+        (or the start or goal cell is blocked). Releases the GIL while searching.
+        """
+    def update_cells(self, cells: typing.Any, blocked: typing.Any = True) -> None:
+        """
+        Block or free cells.
+        
+        Parameters
+        ----------
+        cells : array_like, shape (N, 2), or sequence of (row, col)
+            Cells to change; any out of bounds raises ValueError (and nothing changes).
+        blocked : bool or array_like of bool, shape (N,)
+            One flag for all cells, or one per cell. Blocking the start or the goal is allowed: ``plan()``
+            then returns ``[]`` until it is freed.
+        """
+    @property
+    def expanded(self) -> int:
+        """
+        Nodes expanded by the last ``plan()``.
+        """
+    @property
+    def goal(self) -> tuple[int, int]:
+        """
+        Goal cell (row, col).
+        """
+    @property
+    def grid(self) -> OccupancyGrid:
+        """
+        A copy of the grid with every update applied.
+        """
+    @property
+    def memory_bytes(self) -> int:
+        """
+        Bytes of search state: g and rhs (16 per cell) and the queue's entries (24 each).
+        """
+    @property
+    def path_cost(self) -> float:
+        """
+        Cost of the last plan [cells] (1 per straight, sqrt(2) per diagonal step); ``math.inf`` when there is no path or before the first plan.
+        """
+    @property
+    def plans(self) -> int:
+        """
+        Number of ``plan()`` calls so far.
+        """
+    @property
+    def queue_size(self) -> int:
+        """
+        Vertices in the priority queue now.
+        """
+    @property
+    def start(self) -> tuple[int, int]:
+        """
+        Current start cell (row, col).
+        """
+    @property
+    def total_expanded(self) -> int:
+        """
+        Nodes expanded since construction.
+        """
+class PsoOptions:
+    """
+    Settings of the generic box-bounded particle swarm optimiser.
+    """
+    @staticmethod
+    def constriction() -> PsoOptions:
+        """
+        Constriction, phi = 4.1 (default).
+        """
+    @staticmethod
+    def inertia_weight() -> PsoOptions:
+        """
+        w = 0.7298, c1 = c2 = 1.49618.
+        """
+    @staticmethod
+    def paper() -> PsoOptions:
+        """
+        The paper's Eq. (4): no inertia, c1 = c2 = 1.
+        """
+    def __copy__(self) -> PsoOptions:
+        ...
+    def __deepcopy__(self, memo: dict) -> PsoOptions:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, particles: typing.SupportsInt | typing.SupportsIndex = 100, iterations: typing.SupportsInt | typing.SupportsIndex = 30, variant: str = 'constriction', inertia: typing.SupportsFloat | typing.SupportsIndex = 0.7298, cognitive: typing.SupportsFloat | typing.SupportsIndex = 2.05, social: typing.SupportsFloat | typing.SupportsIndex = 2.05, max_velocity_fraction: typing.SupportsFloat | typing.SupportsIndex = 1.0, early_stop_patience: typing.SupportsInt | typing.SupportsIndex = 0, early_stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        """
+        particles N; iterations (swarm evaluations); variant 'paper' (Eq. (4), no inertia), 'inertia' or 'constriction' (Clerc & Kennedy 2002); coefficients c1 (cognitive), c2 (social), w (inertia); velocity clamp as a fraction of the box (inf = off); early stop after `early_stop_patience` non-improving iterations (0 = off); seed.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (keyword arguments of the constructor; limits as a dict).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def cognitive(self) -> float:
+        ...
+    @cognitive.setter
+    def cognitive(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def early_stop_patience(self) -> int:
+        ...
+    @early_stop_patience.setter
+    def early_stop_patience(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def early_stop_tolerance(self) -> float:
+        ...
+    @early_stop_tolerance.setter
+    def early_stop_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inertia(self) -> float:
+        ...
+    @inertia.setter
+    def inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        ...
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_velocity_fraction(self) -> float:
+        ...
+    @max_velocity_fraction.setter
+    def max_velocity_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def particles(self) -> int:
+        ...
+    @particles.setter
+    def particles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def social(self) -> float:
+        ...
+    @social.setter
+    def social(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def variant(self) -> str:
+        """
+        'paper' | 'inertia' | 'constriction'
+        """
+    @variant.setter
+    def variant(self, arg1: str) -> None:
+        ...
+class PsoResult:
+    """
+    Summary of one optimisation run.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def converged(self) -> bool:
+        """
+        the early stop ended the run
+        """
+    @property
+    def evaluations(self) -> int:
+        """
+        objective calls
+        """
+    @property
+    def fitness(self) -> float:
+        """
+        best objective value
+        """
+    @property
+    def iterations(self) -> int:
+        """
+        swarm evaluations run
+        """
+class ParticleSwarm:
+    """
+    Box-bounded particle swarm minimiser (the paper's Section 3, Steps 1-4). Each minimize() continues the seeded random stream.
+    """
+    @staticmethod
+    def constriction_factor(phi: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Clerc & Kennedy's chi for phi = c1 + c2 > 4.
+        """
+    def __init__(self, dimension: typing.SupportsInt | typing.SupportsIndex, options: PsoOptions = ...) -> None:
+        ...
+    def minimize(self, objective: collections.abc.Callable, lower: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], upper: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], guesses: typing.Any = None) -> tuple[typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"], PsoResult]:
+        """
+        Minimise objective(x: ndarray) -> float over the box [lower, upper]. `guesses`: (k, dimension) start positions for the first k particles. Returns (best x, PsoResult).
+        """
+    def reseed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Restart the random stream.
+        """
+    @property
+    def dimension(self) -> int:
+        ...
+    @property
+    def options(self) -> PsoOptions:
+        ...
+    @property
+    def result(self) -> PsoResult:
+        """
+        Summary of the last run.
+        """
+class PlannerDiagnostics:
+    """
+    Diagnostics of the last compute().
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def bearing_term(self) -> float:
+        """
+        PSO option: bearing_weight |bearing error|
+        """
+    @property
+    def clearance(self) -> float:
+        """
+        predicted clearance of the chosen command [m] (inf: nothing within range)
+        """
+    @property
+    def clearance_term(self) -> float:
+        """
+        PSO: alpha3 / rho (saturated form with a finite influence distance); DWA: weighted dist score
+        """
+    @property
+    def distance_term(self) -> float:
+        """
+        PSO: alpha1 d_f
+        """
+    @property
+    def evaluations(self) -> int:
+        ...
+    @property
+    def feasible(self) -> bool:
+        """
+        False when every candidate collided (the command is then a braking one)
+        """
+    @property
+    def fitness(self) -> float:
+        """
+        PSO: Eq. (10) of the chosen command (lower is better); DWA: its score (higher is better); potential field: |F|
+        """
+    @property
+    def gathered(self) -> int:
+        """
+        obstacles gathered near the chair
+        """
+    @property
+    def heading_term(self) -> float:
+        """
+        PSO: alpha2 |dtheta_f|; DWA: weighted heading score
+        """
+    @property
+    def iterations(self) -> int:
+        ...
+    @property
+    def velocity_term(self) -> float:
+        """
+        DWA: weighted velocity
+        """
+class CommandWindow:
+    """
+    Commands allowed at one step: velocity limits within the acceleration (and comfort) window around the last command.
+    """
+    @staticmethod
+    def around(limits: UnicycleLimits, last: Command, dt: typing.SupportsFloat | typing.SupportsIndex, max_dv: typing.SupportsFloat | typing.SupportsIndex = ..., max_dw: typing.SupportsFloat | typing.SupportsIndex = ...) -> CommandWindow:
+        """
+        The window for `limits` around the last command over dt [s], narrowed by comfort limits max_dv [m/s], max_dw [rad/s] per step.
+        """
+    def __repr__(self) -> str:
+        ...
+    def clamp(self, command: Command) -> Command:
+        ...
+    def contains(self, command: Command, tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-12) -> bool:
+        ...
+    @property
+    def v_max(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def v_min(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def w_max(self) -> float:
+        """
+        [rad/s]
+        """
+    @property
+    def w_min(self) -> float:
+        """
+        [rad/s]
+        """
+class ArcCheck:
+    """
+    Result of a continuous collision check along an arc.
+    """
+    @property
+    def collision(self) -> bool:
+        ...
+    @property
+    def min_clearance(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def queries(self) -> int:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        first contact [s] (the duration when free)
+        """
+class LocalClearance:
+    """
+    Clearance of a footprint against the obstacles gathered near the chair, as the planners compute it (closed form or FCL).
+    """
+    def __init__(self, footprint: Footprint, clearance_backend: str = 'fcl') -> None:
+        ...
+    def check_arc(self, start: Pose2, v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex, duration: typing.SupportsFloat | typing.SupportsIndex, margin: typing.SupportsFloat | typing.SupportsIndex = 0.0, start_clearance: typing.SupportsFloat | typing.SupportsIndex = ..., free_after: typing.SupportsFloat | typing.SupportsIndex = ..., max_queries: typing.SupportsInt | typing.SupportsIndex = 64, track_cap: typing.SupportsFloat | typing.SupportsIndex = 0.0, first_contact: bool = True, probe_first: typing.SupportsFloat | typing.SupportsIndex = ..., slack: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> ArcCheck:
+        """
+        Continuous collision check along the arc of constant (v [m/s], w [rad/s]) for `duration` [s], with clearance `margin` [m] (conservative advancement; `slack` [m]: allowed dip below the margin between checked poses).
+        """
+    def clearance(self, pose: Pose2, cap: typing.SupportsFloat | typing.SupportsIndex = ...) -> float:
+        """
+        Distance [m] from the footprint at `pose` to the nearest gathered obstacle (<= 0 on contact; inf when none is nearer than `cap`).
+        """
+    def gather(self, world: typing.Any, radius: typing.SupportsFloat | typing.SupportsIndex, center: typing.Any) -> None:
+        """
+        Gather the obstacles whose bounding box overlaps the square of half-width `radius` [m] (inf: all) around `center` (x, y) [m].
+        """
+    def sweep_rate(self, v: typing.SupportsFloat | typing.SupportsIndex, w: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Fastest speed of any footprint point for the command (v, w) [m/s].
+        """
+    @property
+    def gathered(self) -> int:
+        ...
+class LocalPlanner:
+    """
+    A local motion planner (PSO, potential field, DWA).
+    """
+    def compute(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ...) -> Command:
+        """
+        The command (v [m/s] >= 0, w [rad/s]) for the next control period, from `pose` toward `waypoint` (x, y) [m] among the (perceived) obstacles of `world`. `last_command`: the command applied during the previous period (acceleration limits, warm start).
+        """
+    def reset(self) -> None:
+        """
+        Forget warm-start state; restart the random stream.
+        """
+    @property
+    def diagnostics(self) -> PlannerDiagnostics:
+        """
+        Diagnostics of the last compute().
+        """
+    @property
+    def name(self) -> str:
+        """
+        'pso', 'potential-field' or 'dwa'
+        """
+class PsoParams:
+    """
+    Parameters of PsoPlanner. The defaults are the improved planner; PsoParams.paper() is the paper's planner exactly (Eq. (4) without inertia, one Euler period, Eq. (10)).
+    """
+    brake_candidate: bool
+    check_arc: bool
+    warm_start: bool
+    @staticmethod
+    def paper() -> PsoParams:
+        """
+        The paper's planner exactly (every option beyond the paper off).
+        """
+    def __copy__(self) -> PsoParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> PsoParams:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, limits: UnicycleLimits = ..., particles: typing.SupportsInt | typing.SupportsIndex = 100, iterations: typing.SupportsInt | typing.SupportsIndex = 30, variant: str = 'constriction', inertia: typing.SupportsFloat | typing.SupportsIndex = 0.7298, cognitive: typing.SupportsFloat | typing.SupportsIndex = 2.05, social: typing.SupportsFloat | typing.SupportsIndex = 2.05, max_velocity_fraction: typing.SupportsFloat | typing.SupportsIndex = 1.0, early_stop_patience: typing.SupportsInt | typing.SupportsIndex = 0, early_stop_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09, seed: typing.SupportsInt | typing.SupportsIndex = 0, alpha1: typing.SupportsFloat | typing.SupportsIndex = 2.0, alpha2: typing.SupportsFloat | typing.SupportsIndex = 0.25, alpha3: typing.SupportsFloat | typing.SupportsIndex = 0.1, horizon_steps: typing.SupportsInt | typing.SupportsIndex = 15, integration: typing.Any = 'exact-arc', check_arc: bool = True, influence_distance: typing.SupportsFloat | typing.SupportsIndex = 1.0, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 0.05, bearing_weight: typing.SupportsFloat | typing.SupportsIndex = 1.0, warm_start: bool = True, brake_candidate: bool = True, comfort_max_dv: typing.SupportsFloat | typing.SupportsIndex = ..., comfort_max_dw: typing.SupportsFloat | typing.SupportsIndex = 0.3, clearance_backend: str = 'fcl') -> None:
+        """
+        Keyword arguments, units: dt [s]; limits (UnicycleLimits); swarm: particles, iterations, variant ('paper' | 'inertia' | 'constriction'), inertia, cognitive (c1), social (c2), max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed; Eq. (10) weights alpha1 [1/m^2], alpha2 [1/rad], alpha3 [m]; options beyond the paper: horizon_steps [periods], integration ('euler' | 'exact-arc'), check_arc, influence_distance [m] (inf: unsaturated alpha3/rho), safety_margin [m], bearing_weight [1/rad], warm_start, brake_candidate, comfort_max_dv [m/s per step], comfort_max_dw [rad/s per step], clearance_backend ('analytic' | 'fcl').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def swarm_options(self) -> PsoOptions:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (keyword arguments of the constructor; limits as a dict).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def alpha1(self) -> float:
+        """
+        weight of d_f [1/m^2]
+        """
+    @alpha1.setter
+    def alpha1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha2(self) -> float:
+        """
+        weight of |dtheta_f| [1/rad]
+        """
+    @alpha2.setter
+    def alpha2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def alpha3(self) -> float:
+        """
+        weight of 1/rho [m]
+        """
+    @alpha3.setter
+    def alpha3(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def bearing_weight(self) -> float:
+        """
+        [1/rad]
+        """
+    @bearing_weight.setter
+    def bearing_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance_backend(self) -> str:
+        """
+        'analytic' | 'fcl'
+        """
+    @clearance_backend.setter
+    def clearance_backend(self, arg1: str) -> None:
+        ...
+    @property
+    def cognitive(self) -> float:
+        """
+        c1 of Eq. (4)
+        """
+    @cognitive.setter
+    def cognitive(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def comfort_max_dv(self) -> float:
+        """
+        [m/s per step]
+        """
+    @comfort_max_dv.setter
+    def comfort_max_dv(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def comfort_max_dw(self) -> float:
+        """
+        [rad/s per step]
+        """
+    @comfort_max_dw.setter
+    def comfort_max_dw(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        control period dT of Eq. (8) [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def early_stop_patience(self) -> int:
+        ...
+    @early_stop_patience.setter
+    def early_stop_patience(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def early_stop_tolerance(self) -> float:
+        ...
+    @early_stop_tolerance.setter
+    def early_stop_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon_steps(self) -> int:
+        """
+        prediction horizon [periods]
+        """
+    @horizon_steps.setter
+    def horizon_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inertia(self) -> float:
+        ...
+    @inertia.setter
+    def inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def influence_distance(self) -> float:
+        """
+        [m]
+        """
+    @influence_distance.setter
+    def influence_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def integration(self) -> str:
+        """
+        'euler' (Eq. (8)) | 'exact-arc'
+        """
+    @integration.setter
+    def integration(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def iterations(self) -> int:
+        """
+        swarm evaluations per control step
+        """
+    @iterations.setter
+    def iterations(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def limits(self) -> UnicycleLimits:
+        """
+        velocity and acceleration limits
+        """
+    @limits.setter
+    def limits(self, arg0: UnicycleLimits) -> None:
+        ...
+    @property
+    def max_velocity_fraction(self) -> float:
+        ...
+    @max_velocity_fraction.setter
+    def max_velocity_fraction(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def particles(self) -> int:
+        """
+        N (the paper's 100)
+        """
+    @particles.setter
+    def particles(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safety_margin(self) -> float:
+        """
+        [m]
+        """
+    @safety_margin.setter
+    def safety_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        ...
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def social(self) -> float:
+        """
+        c2 of Eq. (4)
+        """
+    @social.setter
+    def social(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def variant(self) -> str:
+        """
+        'paper' | 'inertia' | 'constriction'
+        """
+    @variant.setter
+    def variant(self, arg1: str) -> None:
+        ...
+class PsoCandidate:
+    """
+    One command scored by Eq. (10).
+    """
+    @property
+    def bearing_term(self) -> float:
+        ...
+    @property
+    def clearance(self) -> float:
+        """
+        rho at the predicted pose [m]
+        """
+    @property
+    def clearance_term(self) -> float:
+        ...
+    @property
+    def collision(self) -> bool:
+        ...
+    @property
+    def distance_term(self) -> float:
+        ...
+    @property
+    def fitness(self) -> float:
+        ...
+    @property
+    def heading_term(self) -> float:
+        ...
+    @property
+    def predicted(self) -> Pose2:
+        """
+        predicted pose after the horizon
+        """
+class PsoPlanner(LocalPlanner):
+    """
+    The paper's PSO motion planner (Eqs. (4)-(10)).
+    """
+    def __init__(self, params: PsoParams = ..., footprint: Footprint = ...) -> None:
+        ...
+    def evaluate(self, command: Command) -> PsoCandidate:
+        """
+        Eq. (10) for `command` at the state of the last prepare()/compute().
+        """
+    def evaluate_grid(self, v: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], w: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Fitness on the grid v x w (arrays [m/s], [rad/s]) -> (len(v), len(w)) array.
+        """
+    def prepare(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ...) -> None:
+        """
+        Set up a step (window, gathered obstacles) without optimising; then evaluate().
+        """
+    @property
+    def footprint(self) -> Footprint:
+        ...
+    @property
+    def params(self) -> PsoParams:
+        ...
+    @property
+    def window(self) -> CommandWindow:
+        """
+        command window of the last step
+        """
+class PotentialFieldParams:
+    """
+    Parameters of PotentialFieldPlanner.
+    """
+    limits: UnicycleLimits
+    def __copy__(self) -> PotentialFieldParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> PotentialFieldParams:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, limits: UnicycleLimits = ..., speed: typing.SupportsFloat | typing.SupportsIndex = 0.5, attraction_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, repulsion_gain: typing.SupportsFloat | typing.SupportsIndex = 0.04, influence_distance: typing.SupportsFloat | typing.SupportsIndex = 1.0, heading_gain: typing.SupportsFloat | typing.SupportsIndex = 2.0, slow_down_radius: typing.SupportsFloat | typing.SupportsIndex = 0.0, clearance_backend: str = 'fcl') -> None:
+        """
+        dt [s]; limits; speed (constant v) [m/s]; attraction_gain [1]; repulsion_gain eta [m^3]; influence_distance d0 [m]; heading_gain [1/s]; slow_down_radius [m] (0 = off); clearance_backend ('analytic' | 'fcl').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (keyword arguments of the constructor; limits as a dict).
+        """
+    def validate(self) -> None:
+        ...
+    @property
+    def attraction_gain(self) -> float:
+        ...
+    @attraction_gain.setter
+    def attraction_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance_backend(self) -> str:
+        """
+        'analytic' | 'fcl'
+        """
+    @clearance_backend.setter
+    def clearance_backend(self, arg1: str) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_gain(self) -> float:
+        """
+        [1/s]
+        """
+    @heading_gain.setter
+    def heading_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def influence_distance(self) -> float:
+        """
+        [m]
+        """
+    @influence_distance.setter
+    def influence_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def repulsion_gain(self) -> float:
+        """
+        [m^3]
+        """
+    @repulsion_gain.setter
+    def repulsion_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def slow_down_radius(self) -> float:
+        """
+        [m]
+        """
+    @slow_down_radius.setter
+    def slow_down_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def speed(self) -> float:
+        """
+        constant v [m/s]
+        """
+    @speed.setter
+    def speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PotentialFieldPlanner(LocalPlanner):
+    """
+    The paper's baseline: attraction to the way-point, Khatib repulsion, constant v.
+    """
+    def __init__(self, params: PotentialFieldParams = ..., footprint: Footprint = ...) -> None:
+        ...
+    @property
+    def footprint(self) -> Footprint:
+        ...
+    @property
+    def force(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        total force of the last compute() [1]
+        """
+    @property
+    def params(self) -> PotentialFieldParams:
+        ...
+    @property
+    def repulsion(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        repulsive part of the last force [1]
+        """
+class DwaParams:
+    """
+    Parameters of DwaPlanner.
+    """
+    limits: UnicycleLimits
+    def __copy__(self) -> DwaParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> DwaParams:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, limits: UnicycleLimits = ..., horizon: typing.SupportsFloat | typing.SupportsIndex = 1.5, v_samples: typing.SupportsInt | typing.SupportsIndex = 11, w_samples: typing.SupportsInt | typing.SupportsIndex = 21, heading_weight: typing.SupportsFloat | typing.SupportsIndex = 1.0, clearance_weight: typing.SupportsFloat | typing.SupportsIndex = 1.0, velocity_weight: typing.SupportsFloat | typing.SupportsIndex = 0.5, clearance_cap: typing.SupportsFloat | typing.SupportsIndex = 2.0, braking_deceleration: typing.SupportsFloat | typing.SupportsIndex = 1.0, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 0.05, clearance_backend: str = 'fcl') -> None:
+        """
+        dt [s]; limits (finite accelerations by default: the window); horizon [s]; v_samples, w_samples; weights of heading, dist, velocity; clearance_cap [m]; braking_deceleration [m/s^2]; safety_margin [m]; clearance_backend.
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (keyword arguments of the constructor; limits as a dict).
+        """
+    def validate(self) -> None:
+        ...
+    @property
+    def braking_deceleration(self) -> float:
+        """
+        [m/s^2]
+        """
+    @braking_deceleration.setter
+    def braking_deceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance_backend(self) -> str:
+        """
+        'analytic' | 'fcl'
+        """
+    @clearance_backend.setter
+    def clearance_backend(self, arg1: str) -> None:
+        ...
+    @property
+    def clearance_cap(self) -> float:
+        """
+        [m]
+        """
+    @clearance_cap.setter
+    def clearance_cap(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance_weight(self) -> float:
+        ...
+    @clearance_weight.setter
+    def clearance_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def heading_weight(self) -> float:
+        ...
+    @heading_weight.setter
+    def heading_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def horizon(self) -> float:
+        """
+        [s]
+        """
+    @horizon.setter
+    def horizon(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safety_margin(self) -> float:
+        """
+        [m]
+        """
+    @safety_margin.setter
+    def safety_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def v_samples(self) -> int:
+        ...
+    @v_samples.setter
+    def v_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def velocity_weight(self) -> float:
+        ...
+    @velocity_weight.setter
+    def velocity_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def w_samples(self) -> int:
+        ...
+    @w_samples.setter
+    def w_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class DwaPlanner(LocalPlanner):
+    """
+    Dynamic Window Approach (Fox, Burgard & Thrun 1997).
+    """
+    def __init__(self, params: DwaParams = ..., footprint: Footprint = ...) -> None:
+        ...
+    @property
+    def footprint(self) -> Footprint:
+        ...
+    @property
+    def params(self) -> DwaParams:
+        ...
+    @property
+    def window(self) -> CommandWindow:
+        """
+        dynamic window of the last step
+        """
+class SensorParams:
+    """
+    Range-finder parameters.
+    """
+    def __init__(self, beams: typing.SupportsInt | typing.SupportsIndex = 271, field_of_view: typing.SupportsFloat | typing.SupportsIndex = 4.71238898038469, max_range: typing.SupportsFloat | typing.SupportsIndex = 5.0, range_noise_std: typing.SupportsFloat | typing.SupportsIndex = 0.0, mounting: typing.Any = (0.0, 0.0, 0.0), seed: typing.SupportsInt | typing.SupportsIndex = 0) -> None:
+        """
+        beams [-]; field_of_view [rad] centred on the heading, at most 2 pi; max_range [m]; range_noise_std: Gaussian noise on each hit range [m]; mounting: sensor pose in the body frame, Pose2 or (x, y, theta) [m, rad]; seed of the noise.
+        """
+    def __repr__(self) -> str:
+        ...
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def beams(self) -> int:
+        """
+        number of beams
+        """
+    @beams.setter
+    def beams(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def field_of_view(self) -> float:
+        """
+        [rad]
+        """
+    @field_of_view.setter
+    def field_of_view(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_range(self) -> float:
+        """
+        [m]
+        """
+    @max_range.setter
+    def max_range(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mounting(self) -> Pose2:
+        """
+        sensor pose in the body frame [m, rad]
+        """
+    @mounting.setter
+    def mounting(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def range_noise_std(self) -> float:
+        """
+        [m]
+        """
+    @range_noise_std.setter
+    def range_noise_std(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        seed of the range noise
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class Scan:
+    """
+    One range scan: per-beam arrays and the hits.
+    """
+    @property
+    def angles(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        world direction of each beam (beams,) [rad]
+        """
+    @property
+    def cells(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        grid cells the hits fall in, each once (K, 2) (row, col)
+        """
+    @property
+    def hit(self) -> numpy.typing.NDArray[numpy.bool]:
+        """
+        whether each beam returned (beams,) bool
+        """
+    @property
+    def hit_beams(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        beam index of each hit (N,)
+        """
+    @property
+    def hit_ranges(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        ranges of the hits (N,) [m]
+        """
+    @property
+    def origin(self) -> Pose2:
+        """
+        world pose of the sensor [m, rad]
+        """
+    @property
+    def points(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        hit points (N, 2) [m]
+        """
+    @property
+    def ranges(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        measured range of each beam, max_range when nothing returned (beams,) [m]
+        """
+class RangeSensor:
+    """
+    A planar range finder ray-cast against a world (all its obstacles, known or not).
+    
+    Each beam is cast with World.ray_cast (FCL broadphase candidates, exact ray-shape intersection).
+    """
+    def __init__(self, params: SensorParams = ...) -> None:
+        ...
+    def beam_angles(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        Beam directions in the sensor frame (beams,) [rad].
+        """
+    def reseed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        Restart the noise generator.
+        """
+    def scan(self, world: World, pose: typing.Any, grid: typing.Any = None) -> Scan:
+        """
+        Scan `world` from a chair at `pose`; with `grid`, also the cells the hits mark. Advances the noise generator.
+        """
+    def sensor_pose(self, pose: Pose2) -> Pose2:
+        """
+        World pose of the sensor on a chair at `pose` [m, rad].
+        """
+    @property
+    def params(self) -> SensorParams:
+        ...
+class Metrics:
+    """
+    Figures of merit of a trajectory.
+    """
+    def __repr__(self) -> str:
+        ...
+    def as_dict(self) -> dict:
+        """
+        The figures as a dict.
+        """
+    @property
+    def angular_acc_max(self) -> float:
+        """
+        [rad/s^2]
+        """
+    @property
+    def angular_acc_rms(self) -> float:
+        """
+        [rad/s^2]
+        """
+    @property
+    def angular_jerk_max(self) -> float:
+        """
+        [rad/s^3]
+        """
+    @property
+    def angular_jerk_rms(self) -> float:
+        """
+        [rad/s^3]
+        """
+    @property
+    def compute_time_max(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def compute_time_mean(self) -> float:
+        """
+        per control step [s]
+        """
+    @property
+    def duration(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def linear_acc_max(self) -> float:
+        """
+        [m/s^2]
+        """
+    @property
+    def linear_acc_rms(self) -> float:
+        """
+        [m/s^2]
+        """
+    @property
+    def linear_jerk_max(self) -> float:
+        """
+        [m/s^3]
+        """
+    @property
+    def linear_jerk_rms(self) -> float:
+        """
+        [m/s^3]
+        """
+    @property
+    def min_clearance(self) -> float:
+        """
+        [m]; inf when not recorded
+        """
+    @property
+    def path_length(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def replans(self) -> int:
+        ...
+    @property
+    def sum_abs_dw(self) -> float:
+        """
+        sum of |w_{k+1} - w_k| [rad/s]
+        """
+    @property
+    def w_max(self) -> float:
+        """
+        [rad/s]
+        """
+    @property
+    def w_min(self) -> float:
+        """
+        [rad/s]
+        """
+    @property
+    def w_std(self) -> float:
+        """
+        population standard deviation [rad/s]
+        """
+class NavigatorParams:
+    """
+    Parameters of the closed loop. Configuration space: a cell is blocked when an obstacle overlaps it
+    or its centre lies within inflation_radius of one (exact distances); the automatic radius
+    (inflation_radius < 0) is half the chair's width, or its radius, plus inflation_margin.
+    """
+    integration: Integration
+    limits: UnicycleLimits
+    line_of_sight: bool
+    safety_stop: bool
+    switch_on_line_of_sight: bool
+    use_global_planner: bool
+    def __init__(self, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, limits: UnicycleLimits = ..., integration: Integration = Integration.EXACT_ARC, goal_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.5, waypoint_radius: typing.SupportsFloat | typing.SupportsIndex = 0.5, max_time: typing.SupportsFloat | typing.SupportsIndex = 300.0, use_global_planner: bool = True, inflation_radius: typing.SupportsFloat | typing.SupportsIndex = -1.0, inflation_margin: typing.SupportsFloat | typing.SupportsIndex = 0.02, line_of_sight: bool = True, switch_on_line_of_sight: bool = True, safety_stop: bool = True) -> None:
+        """
+        dt: control period [s]; limits: the chair's UnicycleLimits; integration of the motion; goal_tolerance [m]; waypoint_radius: switch within this distance [m]; max_time [s]; use_global_planner (False: the goal is the only way-point); inflation_radius [m] (negative: automatic); inflation_margin [m]; line_of_sight way-point shortcuts; switch_on_line_of_sight: switch way-points once the next one is in straight view; safety_stop: replace a command that would touch a perceived obstacle by a turn on the spot or a stop.
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def dt(self) -> float:
+        """
+        [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def goal_tolerance(self) -> float:
+        """
+        [m]
+        """
+    @goal_tolerance.setter
+    def goal_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflation_margin(self) -> float:
+        """
+        [m]
+        """
+    @inflation_margin.setter
+    def inflation_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def inflation_radius(self) -> float:
+        """
+        [m]; < 0: automatic
+        """
+    @inflation_radius.setter
+    def inflation_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_time(self) -> float:
+        """
+        [s]
+        """
+    @max_time.setter
+    def max_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def waypoint_radius(self) -> float:
+        """
+        [m]
+        """
+    @waypoint_radius.setter
+    def waypoint_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Navigator:
+    """
+    The closed loop of the paper's Fig. 1: prior map (known obstacles) -> c-space grid -> D* Lite ->
+    way-points -> local planner -> unicycle step -> sensor scan of the true world -> D* Lite update
+    and re-plan when the path is blocked. The local planner and D* Lite see only the perceived world
+    (known obstacles + boxes on the cells the sensor hit); the collision check uses the true world.
+    """
+    def __init__(self, world: World, bounds: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex, footprint: Footprint, start: typing.Any, goal: typing.Any, planner: str = 'pso', planner_params: typing.Any = None, sensor: typing.Any = None, params: typing.Any = None, seed: typing.SupportsInt | typing.SupportsIndex | None = None) -> None:
+        """
+        world: the true World (known + unknown obstacles; copied); bounds ((xmin, xmax), (ymin, ymax)) [m]
+        and resolution [m/cell] of the planning grid; footprint: the chair; start: Pose2 or (x, y, theta);
+        goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" with its params object (PsoParams,
+        PotentialFieldParams, DwaParams; None: its defaults with the navigator's dt and velocity limits,
+        acceleration limits no looser than the navigator's; otherwise its dt must equal the navigator's
+        and its limits must not exceed them); sensor: SensorParams; params: NavigatorParams; seed
+        (optional) replaces the planner's and the sensor's seeds. Raises ValueError for a start or goal
+        outside the bounds or inside an obstacle.
+        """
+    def metrics(self) -> Metrics:
+        """
+        The run's figures (compute_metrics), re-plans included.
+        """
+    def run(self) -> str:
+        """
+        Step until the run ends (at the latest after max_time); returns the status. Releases the GIL.
+        """
+    def samples(self) -> dict:
+        """
+        The records as numpy arrays, one entry per control step plus the final state: t [s], x, y [m],
+        theta [rad], v [m/s], w [rad/s] (the command applied from t on), waypoint_x, waypoint_y [m],
+        waypoint_index, clearance to the true world [m], local_compute_time, global_compute_time and their
+        sum compute_time [s] (NaN for the final state), safety_stop (bool: the command was replaced by the
+        safety stop).
+        """
+    def step(self) -> str:
+        """
+        One control period; returns the status: "running", "reached", "collision", "no_path" or "timeout".
+        """
+    @property
+    def cspace_grid(self) -> OccupancyGrid:
+        """
+        the perceived c-space grid (a copy)
+        """
+    @property
+    def footprint(self) -> Footprint:
+        ...
+    @property
+    def goal(self) -> tuple[float, float]:
+        """
+        [m]
+        """
+    @property
+    def inflation_radius(self) -> float:
+        """
+        c-space inflation in use [m]
+        """
+    @property
+    def initial_plan(self) -> dict:
+        """
+        The plan on the prior map: dict t, path (K, 2) cells, waypoints (M, 2) [m], cost [cells], expanded, compute_time [s], new_cells.
+        """
+    @property
+    def last_scan(self) -> Scan:
+        ...
+    @property
+    def params(self) -> NavigatorParams:
+        ...
+    @property
+    def path(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        current cell path (K, 2)
+        """
+    @property
+    def perceived_world(self) -> World:
+        """
+        known obstacles + sensed boxes (a copy)
+        """
+    @property
+    def planner(self) -> str:
+        """
+        the local planner's name
+        """
+    @property
+    def pose(self) -> Pose2:
+        """
+        current pose [m, rad]
+        """
+    @property
+    def prior_grid(self) -> OccupancyGrid:
+        """
+        the rasterised prior map (a copy)
+        """
+    @property
+    def replans(self) -> list:
+        """
+        Every re-plan, as dicts like initial_plan.
+        """
+    @property
+    def sensed_cells(self) -> numpy.typing.NDArray[numpy.int64]:
+        """
+        cells the sensor found blocked that the map did not have (N, 2)
+        """
+    @property
+    def status(self) -> str:
+        ...
+    @property
+    def time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def waypoint_index(self) -> int:
+        ...
+    @property
+    def waypoints(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        current way-points (M, 2) [m]
+        """
 def angle_difference(to: typing.SupportsFloat | typing.SupportsIndex, from_: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """
     Signed smallest rotation from `from_` to `to`, in (-pi, pi] [rad].
+    """
+@typing.overload
+def astar(blocked: OccupancyGrid, start: tuple[int, int], goal: tuple[int, int], return_expanded: bool = False) -> tuple:
+    """
+    Plain A* from scratch with D* Lite's rules: the reference planner.
+    
+    Parameters
+    ----------
+    blocked : OccupancyGrid or array_like, shape (rows, cols)
+        Nonzero means blocked.
+    start, goal : tuple[int, int]
+        (row, col); outside the grid or blocked raises ValueError naming the cell.
+    return_expanded : bool
+        Also return the number of nodes expanded.
+    
+    Returns
+    -------
+    path : list[tuple[int, int]]
+        start..goal inclusive; ``[]`` when the goal is unreachable.
+    cost : float
+        [cells]; ``math.inf`` when unreachable.
+    expanded : int
+        Only with ``return_expanded=True``.
+    """
+@typing.overload
+def astar(blocked: typing.Any, start: tuple[int, int], goal: tuple[int, int], return_expanded: bool = False) -> tuple:
+    """
+    Plain A* from scratch with D* Lite's rules: the reference planner.
+    
+    Parameters
+    ----------
+    blocked : OccupancyGrid or array_like, shape (rows, cols)
+        Nonzero means blocked.
+    start, goal : tuple[int, int]
+        (row, col); outside the grid or blocked raises ValueError naming the cell.
+    return_expanded : bool
+        Also return the number of nodes expanded.
+    
+    Returns
+    -------
+    path : list[tuple[int, int]]
+        start..goal inclusive; ``[]`` when the goal is unreachable.
+    cost : float
+        [cells]; ``math.inf`` when unreachable.
+    expanded : int
+        Only with ``return_expanded=True``.
+    """
+def compute_metrics(t: typing.Any, x: typing.Any, y: typing.Any, theta: typing.Any, v: typing.Any, w: typing.Any, clearance: typing.Any = None, compute_time: typing.Any = None, replans: typing.SupportsInt | typing.SupportsIndex = 0) -> Metrics:
+    """
+    Figures of a sampled trajectory: t [s], x, y [m], theta [rad], v [m/s], w [rad/s] (1-D, same
+    length), optional clearance [m] and compute_time [s] per sample (NaN entries skipped). Derivatives
+    are finite differences of the samples (acceleration between samples, jerk between those).
+    """
+def line_of_sight(grid: OccupancyGrid, a: typing.Any, b: typing.Any) -> bool:
+    """
+    True when the segment a-b [m] touches only free, in-bounds cells of ``grid`` (corners included).
+    """
+def waypoints(path: typing.Any, grid: OccupancyGrid, line_of_sight: bool = True) -> numpy.typing.NDArray[numpy.float64]:
+    """
+    Way-points [m] for a cell path, for the local planner.
+    
+    Keeps the turning points (where the step direction changes) and the goal, dropping the start cell;
+    with ``line_of_sight``, greedily skips way-points while the straight segment between kept ones
+    touches only free cells of ``grid`` (corners included).
+    
+    Parameters
+    ----------
+    path : array_like, shape (N, 2), or sequence of (row, col)
+        8-connected cell path start..goal (e.g. ``DStarLite.plan()``).
+    grid : OccupancyGrid
+        The configuration-space grid; gives the resolution and origin.
+    line_of_sight : bool
+        Take the shortcuts.
+    
+    Returns
+    -------
+    numpy.ndarray, shape (K, 2)
+        (x, y) of cell centres [m]; K = 0 for an empty path.
     """
 def wrap_angle(angle: typing.SupportsFloat | typing.SupportsIndex) -> float:
     """

@@ -12,7 +12,10 @@ STUB = pathlib.Path(__file__).parents[2] / "python" / "chairnav" / "_core.pyi"
 def test_committed_stub_is_fresh(tmp_path):
     pytest.importorskip("pybind11_stubgen")
     subprocess.run(
-        [sys.executable, "-m", "pybind11_stubgen", "chairnav._core", "--numpy-array-use-type-var", "-o", str(tmp_path)],
+        [
+            sys.executable, "-m", "pybind11_stubgen", "chairnav._core", "--numpy-array-use-type-var",
+            "--enum-class-locations", "Integration:chairnav._core", "-o", str(tmp_path),
+        ],
         check=True,
         capture_output=True,
     )

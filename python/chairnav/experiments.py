@@ -277,6 +277,74 @@ def _claims(results: Dict[str, Dict[str, object]]) -> List[Tuple[str, str, str, 
     return out
 
 
+def _notes(results) -> List[str]:
+    """Observations computed from the runs, for the report."""
+    notes = []
+    paper = [(name, r["pso (paper preset)"]) for name, r in results.items() if "pso (paper preset)" in r]
+    if paper:
+        reached = [n for n, run in paper if run.status == "reached"]
+        notes.append(
+            f"- **The paper's PSO exactly as written** (`pso (paper preset)`) reached the goal in "
+            f"{len(reached)} of {len(paper)} paper scenarios "
+            f"({', '.join(f'{n}: {run.status}' for n, run in paper)}). With the one-period Euler "
+            "prediction of eq. (8), the predicted position does not depend on w, so d_f of eq. (9) "
+            "cannot turn the chair toward a way-point and |Δθ_f| always prefers w = 0: the swarm only "
+            "turns to keep clear of obstacles. Our default PSO keeps eq. (10) and adds, each as its own "
+            "parameter, a prediction horizon with the exact arc, a bearing term, a saturated clearance "
+            "term, a continuous arc check, a warm start and comfort limits (see `cn.PsoParams`)."
+        )
+    stuck = [
+        (name, label, run.status)
+        for name, r in results.items()
+        for label, run in r.items()
+        if run.status != "reached" and label not in ("pso (paper preset)", "potential-field (no D*)")
+    ]
+    if stuck:
+        notes.append(
+            "- Runs that did not arrive: "
+            + "; ".join(
+                f"{n} / {lab}: {st} ({int(results[n][lab].metrics.get('safety_stops', 0))} steps "
+                "held by the navigator's safety stop)"
+                for n, lab, st in stuck
+            )
+            + ". A stop held by the safety stop is a planner that kept commanding a move into a "
+            "perceived obstacle (a 0.9 m door leaves a 0.7 m chair 0.1 m a side). These baseline "
+            "failures are reported as they are, not tuned away."
+        )
+    clear = [
+        (name, label, run.metrics.get("min_clearance", float("nan")))
+        for name, r in results.items()
+        for label, run in r.items()
+        if run.status == "reached"
+    ]
+    collided = [
+        f"{name} / {label}" for name, r in results.items() for label, run in r.items()
+        if run.status == "collision"
+    ]
+    notes.append(
+        f"- Runs that touched an obstacle: {', '.join(collided)}." if collided
+        else "- No run touched an obstacle (no `collision` status)."
+    )
+    if clear:
+        lo = min(clear, key=lambda c: c[2])
+        notes.append(
+            f"- The closest approach of an arriving run was "
+            f"{lo[2]:.2f} m ({lo[0]} / {lo[1]}): the default PSO keeps a 5 cm hard safety margin and a "
+            "weak clearance weight so that the chair still fits through 0.9 m doors; a wider margin "
+            "is a parameter (`safety_margin`, `alpha3`)."
+        )
+    pso = {n: r["pso"] for n, r in results.items() if "pso" in r}
+    pso_reached = [n for n, run in pso.items() if run.status == "reached"]
+    v_min = min(float(np.min(run.v)) for run in pso.values()) if pso else float("nan")
+    w_abs = max(float(np.max(np.abs(run.w))) for run in pso.values()) if pso else float("nan")
+    notes.append(
+        f"- The default PSO reached the goal in {len(pso_reached)} of {len(pso)} scenarios "
+        f"({', '.join(pso_reached)}); over all its steps v >= {v_min:.3f} m/s (never backwards) "
+        f"and |w| <= {w_abs:.2f} rad/s."
+    )
+    return notes
+
+
 def demo(out: Path = Path("out/demo"), seed: int = 0, quick: bool = False) -> Path:
     """Run the paper's experiments on the shipped scenarios and write ``out/report.md``."""
     out = Path(out)
@@ -334,11 +402,11 @@ def _report(results, scenarios, seed: int, wall: float) -> str:
     if failed:
         lines.append(
             "Where a claim does not hold, the table says so; we have not tuned the planners toward the "
-            "paper's figures. See the notes under each scenario."
+            "paper's figures. The notes below say what we see."
         )
     else:
         lines.append("Every checkable claim holds in our runs.")
-    lines.append("")
+    lines += ["", "## Notes on these runs", ""] + _notes(results) + [""]
     for name, runs in results.items():
         scn = scenarios[name]
         lines += [

@@ -43,7 +43,7 @@ struct DwaParams {
   /// the rollout's first contact: Fox et al.'s v <= sqrt(2 dist(v, w) a_brake) in time form.
   double braking_deceleration{1.0};
   double safety_margin{0.05};  ///< clearance that counts as contact [m] (as PsoParams's)
-  /// Distance computation: closed-form (default) or the foundation's FCL ClearanceQuery.
+  /// Distance computation: FCL through ClearanceQuery (default) or the closed-form option.
   ClearanceBackend clearance_backend{ClearanceBackend::Fcl};
 
   /// Throws InvalidArgument naming the first bad field.

@@ -29,7 +29,7 @@ struct PotentialFieldParams {
   /// Option: within this distance of the way-point [m], v falls linearly to 0 (0 = off, the
   /// paper's constant v). Useful for the final goal.
   double slow_down_radius{0.0};
-  /// Distance computation: closed-form (default) or FCL (World::distance_to).
+  /// Distance computation: FCL (default) or the closed-form option.
   ClearanceBackend clearance_backend{ClearanceBackend::Fcl};
 
   /// Throws InvalidArgument naming the first bad field.

@@ -120,7 +120,7 @@ struct PsoParams {
   /// planner brakes with the acceleration limits alone.
   double comfort_max_dv{std::numeric_limits<double>::infinity()};
   double comfort_max_dw{0.3};  ///< [rad/s] per step (3 rad/s^2 at dt = 0.1 s)
-  /// Distance computation: closed-form (default) or the foundation's FCL ClearanceQuery.
+  /// Distance computation: FCL through ClearanceQuery (default) or the closed-form option.
   ClearanceBackend clearance_backend{ClearanceBackend::Fcl};
 
   /// The paper's planner exactly: Eq. (4) without inertia (c1 = c2 = 1), Eq. (8) one Euler

@@ -87,12 +87,6 @@ std::vector<Cell> cells_from(const py::handle& obj, const char* what) {
   return cells;
 }
 
-namespace {
-
-ObstacleFilter filter_of(bool known_only) {
-  return known_only ? ObstacleFilter::KnownOnly : ObstacleFilter::All;
-}
-
 Vec2 vec2_from(const py::handle& obj, const char* what) {
   if (!py::isinstance<py::str>(obj)) {
     auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
@@ -115,6 +109,12 @@ Aabb2 bounds_from(const py::handle& obj) {
   }
   throw InvalidArgument("bounds must be ((xmin, xmax), (ymin, ymax)), got " +
                         py::repr(obj).cast<std::string>());
+}
+
+namespace {
+
+ObstacleFilter filter_of(bool known_only) {
+  return known_only ? ObstacleFilter::KnownOnly : ObstacleFilter::All;
 }
 
 py::array_t<bool> blocked_array(const OccupancyGrid& g) {

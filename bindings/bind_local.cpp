@@ -22,15 +22,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-Vec2 point_from(const py::handle& obj, const char* what) {
-  if (!py::isinstance<py::str>(obj)) {
-    auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
-    if (a && a.size() == 2) return {a.data()[0], a.data()[1]};
-  }
-  throw InvalidArgument(std::string(what) + " must be a pair of numbers (x, y), got " +
-                        py::repr(obj).cast<std::string>());
-}
-
 // Enum-valued parameters are strings in Python: they survive YAML files and dict round trips.
 PsoVariant variant_from(const std::string& s) {
   if (s == "paper") return PsoVariant::Paper;
@@ -161,7 +152,7 @@ Command compute_released(const py::object& self, const Pose2& pose, const py::ob
                          const py::object& world_obj, const Command& last_command) {
   LocalPlanner& planner = self.cast<LocalPlanner&>();
   const World& world = world_obj.cast<const World&>();
-  const Vec2 wp = point_from(waypoint, "waypoint");
+  const Vec2 wp = vec2_from(waypoint, "waypoint");
   // The planner keeps a pointer to the world until the next step (evaluate(), the FCL backend):
   // hold the last world alive, replacing (not accumulating, as keep_alive would) the previous one.
   self.attr("_world") = world_obj;
@@ -343,7 +334,7 @@ void bind_local(py::module_& m) {
           "gather",
           [](const py::object& self, const py::object& world, double radius,
              const py::object& center) {
-            const Vec2 c = point_from(center, "center");
+            const Vec2 c = vec2_from(center, "center");
             self.cast<LocalClearance&>().gather(world.cast<const World&>(),
                                                 detail::square_region(c, radius), c);
             self.attr("_world") = world;  // the queries read the world's obstacles
@@ -525,7 +516,7 @@ void bind_local(py::module_& m) {
           "prepare",
           [](const py::object& self, const Pose2& pose, const py::object& waypoint,
              const py::object& world, const Command& last_command) {
-            self.cast<PsoPlanner&>().prepare({pose, last_command}, point_from(waypoint, "waypoint"),
+            self.cast<PsoPlanner&>().prepare({pose, last_command}, vec2_from(waypoint, "waypoint"),
                                              world.cast<const World&>());
             self.attr("_world") = world;
           },

@@ -37,15 +37,6 @@ namespace chairnav_py {
 
 namespace {
 
-Vec2 xy_from(const py::handle& obj, const char* what) {
-  if (!py::isinstance<py::str>(obj)) {
-    auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
-    if (a && a.size() == 2) return {a.data()[0], a.data()[1]};
-  }
-  throw InvalidArgument(std::string(what) + " must be a pair of numbers (x, y), got " +
-                        py::repr(obj).cast<std::string>());
-}
-
 // A Pose2, or any (x, y, theta) sequence.
 Pose2 pose_from(const py::handle& obj, const char* what) {
   if (py::isinstance<Pose2>(obj)) return obj.cast<Pose2>();
@@ -54,21 +45,6 @@ Pose2 pose_from(const py::handle& obj, const char* what) {
     if (a && a.size() == 3) return {a.data()[0], a.data()[1], a.data()[2]};
   }
   throw InvalidArgument(std::string(what) + " must be a Pose2 or (x, y, theta), got " +
-                        py::repr(obj).cast<std::string>());
-}
-
-Aabb2 bounds_from(const py::handle& obj) {
-  if (py::isinstance<py::sequence>(obj) && !py::isinstance<py::str>(obj) && py::len(obj) == 2) {
-    auto seq = py::reinterpret_borrow<py::sequence>(obj);
-    try {
-      const Vec2 xs = xy_from(seq[0], "bounds x range");
-      const Vec2 ys = xy_from(seq[1], "bounds y range");
-      return {{xs.x(), ys.x()}, {xs.y(), ys.y()}};
-    } catch (const InvalidArgument&) {
-      // Fall through to the message that shows the expected shape.
-    }
-  }
-  throw InvalidArgument("bounds must be ((xmin, xmax), (ymin, ymax)), got " +
                         py::repr(obj).cast<std::string>());
 }
 
@@ -494,7 +470,7 @@ and re-plan when the path is blocked. The local planner and D* Lite see only the
              if (seed) sp.seed = *seed;
              auto lp = make_planner(planner, planner_params, footprint, np, seed);
              return std::make_unique<Navigator>(world, bounds_from(bounds), resolution, footprint,
-                                                pose_from(start, "start"), xy_from(goal, "goal"),
+                                                pose_from(start, "start"), vec2_from(goal, "goal"),
                                                 std::move(lp), sp, np);
            }),
            py::arg("world"), py::arg("bounds"), py::arg("resolution"), py::arg("footprint"),

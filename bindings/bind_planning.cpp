@@ -36,15 +36,6 @@ GridPath astar_nogil(const OccupancyGrid& grid, const Cell& start, const Cell& g
   return astar(grid, start, goal);
 }
 
-Vec2 point_from(const py::handle& obj, const char* what) {
-  if (!py::isinstance<py::str>(obj)) {
-    auto a = py::array_t<double, py::array::forcecast>::ensure(obj);
-    if (a && a.size() == 2) return {a.data()[0], a.data()[1]};
-  }
-  throw InvalidArgument(std::string(what) + " must be a pair of numbers (x, y), got " +
-                        py::repr(obj).cast<std::string>());
-}
-
 void update_cells(DStarLite& p, const py::object& cells_obj, const py::object& blocked) {
   const std::vector<Cell> cells = cells_from(cells_obj, "cells");
   py::array flags = py::array::ensure(blocked);
@@ -225,7 +216,7 @@ numpy.ndarray, shape (K, 2)
   m.def(
       "line_of_sight",
       [](const OccupancyGrid& grid, const py::object& a, const py::object& b) {
-        return line_of_sight(grid, point_from(a, "a"), point_from(b, "b"));
+        return line_of_sight(grid, vec2_from(a, "a"), vec2_from(b, "b"));
       },
       py::arg("grid"), py::arg("a"), py::arg("b"),
       "True when the segment a-b [m] touches only free, in-bounds cells of ``grid`` (corners "

@@ -7,6 +7,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include "chairnav/geometry.hpp"
 #include "chairnav/grid.hpp"
 
 namespace chairnav_py {
@@ -23,6 +24,12 @@ std::vector<std::uint8_t> occupancy_bytes(const pybind11::handle& array, int& ro
 
 /// (N, 2) integer array or sequence of (row, col) pairs -> cells. Throws ValueError.
 std::vector<chairnav::Cell> cells_from(const pybind11::handle& obj, const char* what = "cells");
+
+/// Any 2-element sequence or array -> a point [m]; ValueError "<what> must be a pair of numbers".
+chairnav::Vec2 vec2_from(const pybind11::handle& obj, const char* what);
+
+/// ((xmin, xmax), (ymin, ymax)) -> a box [m]; ValueError showing the expected shape.
+chairnav::Aabb2 bounds_from(const pybind11::handle& obj);
 
 }  // namespace chairnav_py
 

@@ -17,6 +17,8 @@
 #include "chairnav/potential_field_planner.hpp"
 #include "chairnav/pso_planner.hpp"
 
+#include "test_support.hpp"
+
 // Counts heap allocations so a test can check that the PSO control step allocates nothing.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
@@ -33,21 +35,12 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace chairnav;
+using chairnav::testing::expect_throws_with;
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
-
-template <class F>
-void expect_throws_with(F&& f, const std::string& message) {
-  try {
-    f();
-    FAIL() << "no exception, expected: " << message;
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
-}
 
 // A world of random boxes, discs and triangles around the origin, none covering `keep_free`.
 World random_world(std::mt19937& rng, int n, double half_extent, const Vec2& keep_free,

@@ -5,7 +5,10 @@
 #include "chairnav/errors.hpp"
 #include "chairnav/metrics.hpp"
 
+#include "test_support.hpp"
+
 using namespace chairnav;
+using chairnav::testing::expect_throw_message;
 constexpr double kPi = 3.14159265358979323846;
 
 namespace {
@@ -29,15 +32,6 @@ Trajectory constant_command(double v, double w, double dt, int n) {
   return tr;
 }
 
-template <typename F>
-void expect_throw_message(F&& f, const std::string& needle) {
-  try {
-    f();
-    FAIL() << "expected InvalidArgument containing '" << needle << "'";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
 }  // namespace
 
 TEST(Metrics, StraightLineAtConstantSpeed) {

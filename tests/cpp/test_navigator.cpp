@@ -9,7 +9,10 @@
 #include "chairnav/navigator.hpp"
 #include "chairnav/waypoints.hpp"
 
+#include "test_support.hpp"
+
 using namespace chairnav;
+using chairnav::testing::expect_throw_message;
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -84,16 +87,6 @@ World wall_world() {
   World w;
   w.add_box({0.0, 0.5}, {5.0, 0.4}, 0.0, /*known=*/false);
   return w;
-}
-
-template <typename F>
-void expect_throw_message(F&& f, const std::string& needle) {
-  try {
-    f();
-    FAIL() << "expected InvalidArgument containing '" << needle << "'";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
 }
 
 void expect_within_limits(const Navigator& nav) {

@@ -11,6 +11,8 @@
 #include "chairnav/errors.hpp"
 #include "chairnav/pso.hpp"
 
+#include "test_support.hpp"
+
 // Counts heap allocations so a test can check that minimize() allocates nothing.
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
@@ -27,6 +29,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace chairnav;
+using chairnav::testing::expect_throws_with;
 
 namespace {
 
@@ -41,16 +44,6 @@ double sphere(const double* x, int n, const double* centre) {
 // Rosenbrock's banana: minimum 0 at (1, 1).
 double rosenbrock(const double* x) {
   return 100.0 * std::pow(x[1] - x[0] * x[0], 2) + std::pow(1.0 - x[0], 2);
-}
-
-template <class F>
-void expect_throws_with(F&& f, const std::string& message) {
-  try {
-    f();
-    FAIL() << "no exception, expected: " << message;
-  } catch (const InvalidArgument& e) {
-    EXPECT_EQ(std::string(e.what()), message);
-  }
 }
 
 }  // namespace

@@ -9,7 +9,10 @@
 #include "chairnav/sensor.hpp"
 #include "chairnav/world.hpp"
 
+#include "test_support.hpp"
+
 using namespace chairnav;
+using chairnav::testing::expect_throw_message;
 constexpr double kPi = 3.14159265358979323846;
 
 namespace {
@@ -24,15 +27,6 @@ SensorParams params(int beams, double fov, double range, double noise = 0.0,
   return p;
 }
 
-template <typename F>
-void expect_throw_message(F&& f, const std::string& needle) {
-  try {
-    f();
-    FAIL() << "expected InvalidArgument containing '" << needle << "'";
-  } catch (const InvalidArgument& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
 }  // namespace
 
 TEST(RangeSensor, BeamAnglesSpreadOverFieldOfViewInclusive) {

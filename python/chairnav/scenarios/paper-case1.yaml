@@ -1,7 +1,7 @@
 # The paper's first simulation case (Figs. 3-6): start (-7, -6) m, goal (5, 7) m, compared with a
 # potential-field motion planner at constant translational velocity. The paper shows the path but
 # gives no obstacle coordinates; ours (our choice) are a few known blocks the D* path has to weave
-# between, plus one unknown box near the route, in the paper's 16 m x 16 m world on 1 m cells.
+# between, plus one unknown disc beside the route (the sensor sees it; D* need not re-plan), in the paper's 16 m x 16 m world on 1 m cells.
 name: paper-case1
 description: "Case 1 (Figs. 3-6): start (-7, -6), goal (5, 7), scattered obstacles"
 world:

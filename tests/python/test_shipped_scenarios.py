@@ -1,0 +1,67 @@
+"""The shipped scenarios end to end: what issue 5 promises of every one of them."""
+
+import numpy as np
+import pytest
+
+import chairnav as cn
+
+SCENARIOS = cn.list_scenarios()
+
+
+def true_blocked(scn):
+    """Cells any obstacle (known or not) overlaps, on the scenario's planning grid."""
+    grid = cn.OccupancyGrid.from_world(
+        scn.world, bounds=scn.bounds, resolution=scn.resolution, known_only=False
+    )
+    return grid.blocked
+
+
+@pytest.fixture(scope="module")
+def pso_runs():
+    return {name: (cn.load_scenario(name), cn.simulate(cn.load_scenario(name), planner="pso", seed=0)) for name in SCENARIOS}
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_pso_reaches_the_goal_safely_within_limits(pso_runs, name):
+    scn, run = pso_runs[name]
+    assert run.status == "reached", f"{name}: {run.status}"
+    assert np.hypot(run.x[-1] - scn.goal[0], run.y[-1] - scn.goal[1]) < 0.6
+    lim = scn.limits
+    assert run.v.min() >= 0.0 and run.v.max() <= lim.max_linear_velocity + 1e-9
+    assert np.abs(run.w).max() <= lim.max_angular_velocity + 1e-9
+    assert run.clearance.min() > 0.0  # never touching a true obstacle
+
+
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_unknown_obstacles_on_the_initial_path_are_found_and_avoided(pso_runs, name):
+    scn, run = pso_runs[name]
+    blocked = true_blocked(scn)
+    path = np.asarray(run.initial_path).reshape(-1, 2)
+    on_path = bool(blocked[path[:, 0], path[:, 1]].any())
+    if not on_path:
+        pytest.skip(f"{name}: no unknown obstacle lies on the initial D* path")
+    assert len(run.sensed_cells) > 0
+    assert run.metrics["replans"] >= 1
+    last = np.asarray(run.replans[-1]["path"]).reshape(-1, 2)
+    assert not blocked[last[:, 0], last[:, 1]].any(), "the last re-plan crosses an obstacle"
+
+
+def test_paper_fig1_discovers_its_unknown_obstacles(pso_runs):
+    scn, run = pso_runs["paper-fig1"]
+    assert run.metrics["replans"] >= 1 and len(run.sensed_cells) > 0
+
+
+def test_u_shape_traps_a_pure_potential_field_but_not_one_following_dstar():
+    scn = cn.load_scenario("paper-case2")
+    pure = cn.simulate(scn, planner="potential-field", seed=0, use_global_planner=False)
+    assert pure.status == "timeout"
+    guided = cn.simulate(scn, planner="potential-field", seed=0)
+    assert guided.status == "reached"
+
+
+def test_runs_are_deterministic_with_a_seed():
+    scn = cn.load_scenario("paper-case1")
+    a = cn.simulate(scn, planner="pso", seed=7)
+    b = cn.simulate(scn, planner="pso", seed=7)
+    for field in ("x", "y", "theta", "v", "w"):
+        np.testing.assert_array_equal(getattr(a, field), getattr(b, field))

@@ -492,6 +492,30 @@ void World::query_region(const Aabb2& region, ObstacleFilter filter, std::vector
 // ---------------------------------------------------------------------------------------------
 // ClearanceQuery
 
+namespace {
+// One FCL pair distance with the obstacle's concrete shape type; 0 when they touch or overlap.
+template <class Footprint3>
+double shape_distance(const fcl::detail::GJKSolver_indep<double>& solver, const Footprint3& fp,
+                      const fcl::Transform3d& tf, const fcl::CollisionObjectd& obj) {
+  const fcl::CollisionGeometryd& g = *obj.collisionGeometry();
+  const fcl::Transform3d& tg = obj.getTransform();
+  double d = 0.0;
+  bool separated;
+  switch (g.getNodeType()) {
+    case fcl::GEOM_BOX:
+      separated = solver.shapeDistance(fp, tf, static_cast<const fcl::Boxd&>(g), tg, &d);
+      break;
+    case fcl::GEOM_SPHERE:
+      separated = solver.shapeDistance(fp, tf, static_cast<const fcl::Sphered&>(g), tg, &d);
+      break;
+    default:
+      separated = solver.shapeDistance(fp, tf, static_cast<const fcl::Convexd&>(g), tg, &d);
+      break;
+  }
+  return separated ? std::max(d, 0.0) : 0.0;
+}
+}  // namespace
+
 struct ClearanceQuery::Impl {
   struct Candidate {
     int index;     // obstacle index in the world
@@ -503,17 +527,20 @@ struct ClearanceQuery::Impl {
     Vec2 half;     // the box's half sizes [m]
   };
   std::shared_ptr<fcl::CollisionGeometryd> geometry;
-  // FCL's own GJK (GST_INDEP) keeps its simplex on the stack; libccd's allocates its shape
-  // wrappers on every call, which the allocation-free planner step cannot afford.
-  fcl::DistanceRequestd request = [] {
-    fcl::DistanceRequestd r = distance_request(false);
-    r.gjk_solver_type = fcl::GST_INDEP;
-    return r;
+  // FCL's own GJK solver (GST_INDEP) keeps its simplex on the stack, where libccd's allocates
+  // its shape wrappers on every call, which the allocation-free planner step cannot afford.
+  // Called with the concrete shape types, it also skips fcl::distance's run-time dispatch and
+  // takes FCL's closed-form sphere-box and sphere-sphere solvers directly.
+  fcl::detail::GJKSolver_indep<double> solver = [] {
+    fcl::detail::GJKSolver_indep<double> s;
+    s.gjk_tolerance = 1e-9;
+    return s;
   }();
   const World* world{nullptr};
   Vec2 anchor{0.0, 0.0};
   std::vector<int> indices;  // broadphase output, then nearest first
   std::vector<Candidate> candidates;
+  mutable std::vector<double> bounds;  // scratch: lower bound per candidate
   // The broadphase query object, re-posed for each gather() instead of allocated.
   std::shared_ptr<fcl::Boxd> region_box = std::make_shared<fcl::Boxd>(1.0, 1.0, kObstacleHeight);
   std::unique_ptr<fcl::CollisionObjectd> region_object =
@@ -563,6 +590,8 @@ void ClearanceQuery::gather(const World& world, const Aabb2& region) {
     return a.key < b.key || (a.key == b.key && a.index < b.index);
   });
   for (std::size_t k = 0; k < m.candidates.size(); ++k) m.indices[k] = m.candidates[k].index;
+  // Grown with the candidates' capacity, so it reallocates only when they do.
+  if (m.bounds.size() < m.candidates.size()) m.bounds.resize(m.candidates.capacity());
 }
 
 std::size_t ClearanceQuery::gathered() const { return impl_->candidates.size(); }
@@ -577,44 +606,61 @@ double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
   const double rf = footprint_.circumradius();
   const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
   const double hl = 0.5 * footprint_.length(), hw = 0.5 * footprint_.width();
+  const Vec2 u(ct, st), v(-st, ct);
   // |center - anchor| >= key + bound - |c - anchor|, so once key - shift reaches the best
   // distance no later candidate can be nearer (triangle inequality through the anchor).
   const double shift = (c - m.anchor).norm() + rf;
-  const fcl::Transform3d tf = footprint_transform(footprint_, pose);
-  const auto& objects = m.world->impl_->objects;
-  double best = cap;
-  fcl::DistanceResultd res;
+  // Pass 1: a cheap lower bound per candidate, and the one most likely nearest.
+  // Both centres lie inside their shapes, so |d| bounds a candidate's distance from above: the
+  // scan stops once no later candidate can beat the smallest such bound.
+  std::size_t n = 0, first = 0;
+  double upper = cap;
   for (const auto& cand : m.candidates) {
-    if (cand.key - shift >= best) break;
-    // Lower bound: the obstacle's bounding disc against the footprint itself.
+    if (cand.key - shift >= upper) break;
     const Vec2 d = cand.center - c;
+    upper = std::min(upper, d.norm());
     double lb;
     if (disc) {
       lb = d.norm() - footprint_.radius() - cand.bound;
     } else {
-      const double lx = std::max(std::abs(ct * d.x() + st * d.y()) - hl, 0.0);
-      const double ly = std::max(std::abs(-st * d.x() + ct * d.y()) - hw, 0.0);
+      // The obstacle's bounding disc against the rectangle itself ...
+      const double lx = std::max(std::abs(u.dot(d)) - hl, 0.0);
+      const double ly = std::max(std::abs(v.dot(d)) - hw, 0.0);
       lb = std::hypot(lx, ly) - cand.bound;
-      if (cand.box && lb < best) {
-        // Separating-axis gap of the two rectangles: a lower bound on their distance that is
-        // exact when the nearest features face each other, much tighter than bounding discs.
-        const Vec2 u(ct, st), v(-st, ct);
+      if (cand.box) {
+        // ... and, for a box, the separating-axis gap of the two rectangles: exact when the
+        // nearest features face each other, much tighter than bounding discs.
         const Vec2& p = cand.axis;
         const Vec2 q(-p.y(), p.x());
-        for (const Vec2& n : {u, v, p, q}) {
-          const double ra = hl * std::abs(n.dot(u)) + hw * std::abs(n.dot(v));
-          const double rb = cand.half.x() * std::abs(n.dot(p)) + cand.half.y() * std::abs(n.dot(q));
-          lb = std::max(lb, std::abs(n.dot(d)) - ra - rb);
+        for (const Vec2& axis : {u, v, p, q}) {
+          const double ra = hl * std::abs(axis.dot(u)) + hw * std::abs(axis.dot(v));
+          const double rb =
+              cand.half.x() * std::abs(axis.dot(p)) + cand.half.y() * std::abs(axis.dot(q));
+          lb = std::max(lb, std::abs(axis.dot(d)) - ra - rb);
         }
       }
     }
-    if (lb >= best) continue;
-    const auto& obj = *objects[cand.index];
-    res.clear();
-    fcl::distance(m.geometry.get(), tf, obj.collisionGeometry().get(), obj.getTransform(),
-                  m.request, res);
-    if (res.min_distance <= 0.0) return 0.0;  // contact: the depth is not measured here
-    best = std::min(best, res.min_distance);
+    m.bounds[n] = lb;
+    if (lb < m.bounds[first]) first = n;
+    ++n;
+  }
+  if (n == 0 || m.bounds[first] >= cap) return kInf;
+  // Pass 2: exact FCL distances, the most promising first so that the rest prune well.
+  const fcl::Transform3d tf = footprint_transform(footprint_, pose);
+  const auto& objects = m.world->impl_->objects;
+  auto exact = [&](std::size_t k) {
+    const auto& obj = *objects[m.candidates[k].index];
+    return disc ? shape_distance(m.solver, static_cast<const fcl::Sphered&>(*m.geometry), tf, obj)
+                : shape_distance(m.solver, static_cast<const fcl::Boxd&>(*m.geometry), tf, obj);
+  };
+  double best = std::min(cap, exact(first));
+  if (best <= 0.0) return 0.0;  // contact: the depth is not measured here
+  for (std::size_t k = 0; k < n; ++k) {
+    if (m.candidates[k].key - shift >= best) break;
+    if (k == first || m.bounds[k] >= best) continue;
+    const double dist = exact(k);
+    if (dist <= 0.0) return 0.0;
+    best = std::min(best, dist);
   }
   return best < cap ? best : kInf;
 }

@@ -9,6 +9,10 @@
 namespace chairnav {
 
 namespace {
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = 3.14159265358979323846;
 }  // namespace
@@ -111,6 +115,18 @@ Command DwaPlanner::compute(const PlannerState& state, const Vec2& waypoint, con
       // large constant, here the cap, when the rollout stays free).
       s.dist = arc.collision ? std::min(v * arc.time, params_.clearance_cap) / params_.clearance_cap
                              : 1.0;
+      if (v <= 1e-9) {
+        // A turn on the spot has no curvature to look along, and scoring it as wholly free made
+        // standing still the best command in front of an obstacle (the chair stalled, aligned
+        // with a way-point behind a wall's end). Its dist is the free way straight ahead of the
+        // heading it turns to: a turn is worth the way it opens.
+        const ArcCheck ahead = clearance_.check_arc(end, v_top, 0.0, params_.clearance_cap / v_top,
+                                                    margin, kNaN, kInf, 64, 0.0, true, params_.dt,
+                                                    0.5 * margin);
+        s.dist = ahead.collision ? std::min(v_top * ahead.time, params_.clearance_cap) /
+                                       params_.clearance_cap
+                                 : 1.0;
+      }
       s.velocity = v / v_top;
       s.clearance = arc.min_clearance;
       samples_.push_back(s);

@@ -892,3 +892,15 @@ TEST(LocalPlanner, AllThreeWorkThroughTheInterface) {
     planners[i]->reset();
   }
 }
+
+TEST(DwaPlanner, TurnsAwayInsteadOfStallingWhenAlignedBehindAnObstacleEnd) {
+  // paper-case2's stall: the chair faces its way-point, but the end of the U's arm blocks the
+  // front-right corner of every forward arc. Standing still must not score as "free".
+  World w;
+  w.add_box({-5.0, 3.5}, {0.6, 3.6});
+  DwaPlanner dwa(DwaParams{}, Footprint::rectangle());
+  const Pose2 stuck(-5.47, 0.7, 1.69);
+  const Command c = dwa.compute({stuck, {0.0, 0.0}}, Vec2(-6.0, 6.0), w);
+  EXPECT_TRUE(dwa.diagnostics().feasible);
+  EXPECT_GT(c.w, 0.0);  // turns left, away from the arm, toward free way
+}

@@ -15,20 +15,9 @@
 #include "chairnav/navigator.hpp"
 #include "chairnav/sensor.hpp"
 
-// The local planners arrive with their own issue; until a header exists its planner name is
-// reported as unavailable instead of breaking this file's build.
-#if __has_include("chairnav/pso_planner.hpp")
-#include "chairnav/pso_planner.hpp"
-#define CHAIRNAV_HAVE_PSO 1
-#endif
-#if __has_include("chairnav/potential_field_planner.hpp")
-#include "chairnav/potential_field_planner.hpp"
-#define CHAIRNAV_HAVE_PF 1
-#endif
-#if __has_include("chairnav/dwa_planner.hpp")
 #include "chairnav/dwa_planner.hpp"
-#define CHAIRNAV_HAVE_DWA 1
-#endif
+#include "chairnav/potential_field_planner.hpp"
+#include "chairnav/pso_planner.hpp"
 
 namespace py = pybind11;
 using namespace chairnav;
@@ -227,26 +216,17 @@ std::unique_ptr<LocalPlanner> make_planner(const std::string& name, const py::ob
   (void)fp;
   (void)nav;
   (void)seed;
-#ifdef CHAIRNAV_HAVE_PSO
   if (name == "pso") {
     return std::make_unique<PsoPlanner>(
         planner_params<PsoParams>(params, "PsoParams", name, nav, seed), fp);
   }
-#endif
-#ifdef CHAIRNAV_HAVE_PF
   if (name == "potential-field") {
     return std::make_unique<PotentialFieldPlanner>(
         planner_params<PotentialFieldParams>(params, "PotentialFieldParams", name, nav, seed), fp);
   }
-#endif
-#ifdef CHAIRNAV_HAVE_DWA
   if (name == "dwa") {
     return std::make_unique<DwaPlanner>(
         planner_params<DwaParams>(params, "DwaParams", name, nav, seed), fp);
-  }
-#endif
-  if (name == "pso" || name == "potential-field" || name == "dwa") {
-    throw InvalidArgument("planner \"" + name + "\" is not built into this module");
   }
   throw InvalidArgument("unknown planner \"" + name +
                         "\" (expected \"pso\", \"potential-field\" or \"dwa\")");

@@ -329,16 +329,16 @@ def _notes(results) -> List[str]:
         lo = min(clear, key=lambda c: c[2])
         notes.append(
             f"- The closest approach of an arriving run was "
-            f"{lo[2]:.2f} m ({lo[0]} / {lo[1]}): the default PSO keeps a 5 cm hard safety margin and a "
-            "weak clearance weight so that the chair still fits through 0.9 m doors; a wider margin "
-            "is a parameter (`safety_margin`, `alpha3`)."
+            f"{lo[2]:.2f} m ({lo[0]} / {lo[1]}). PSO's library default is a 5 cm hard safety margin "
+            "and a weak clearance weight, so that the chair still fits through 0.9 m doors; the paper "
+            "scenarios' files widen it to 15 cm (`safety_margin`, `alpha3`)."
         )
     pso = {n: r["pso"] for n, r in results.items() if "pso" in r}
     pso_reached = [n for n, run in pso.items() if run.status == "reached"]
     v_min = min(float(np.min(run.v)) for run in pso.values()) if pso else float("nan")
     w_abs = max(float(np.max(np.abs(run.w))) for run in pso.values()) if pso else float("nan")
     notes.append(
-        f"- The default PSO reached the goal in {len(pso_reached)} of {len(pso)} scenarios "
+        f"- PSO reached the goal in {len(pso_reached)} of {len(pso)} scenarios "
         f"({', '.join(pso_reached)}); over all its steps v >= {v_min:.3f} m/s (never backwards) "
         f"and |w| <= {w_abs:.2f} rad/s."
     )

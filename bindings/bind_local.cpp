@@ -510,7 +510,7 @@ void bind_local(py::module_& m) {
                                        "The paper's PSO motion planner (Eqs. (4)-(10)).")
       .def(py::init<const PsoParams&, const Footprint&>(), py::arg("params") = PsoParams{},
            py::arg("footprint") = Footprint::rectangle())
-      .def_property_readonly("params", &PsoPlanner::params)
+      .def_property_readonly("params", [](const PsoPlanner& x) { return x.params(); })  // a copy: no unvalidated writes
       .def_property_readonly("footprint", &PsoPlanner::footprint)
       .def(
           "prepare",
@@ -603,7 +603,7 @@ void bind_local(py::module_& m) {
       .def(py::init<const PotentialFieldParams&, const Footprint&>(),
            py::arg("params") = PotentialFieldParams{},
            py::arg("footprint") = Footprint::rectangle())
-      .def_property_readonly("params", &PotentialFieldPlanner::params)
+      .def_property_readonly("params", [](const PotentialFieldPlanner& x) { return x.params(); })  // a copy: no unvalidated writes
       .def_property_readonly("footprint", &PotentialFieldPlanner::footprint)
       .def_property_readonly("force", &PotentialFieldPlanner::force,
                              "total force of the last compute() [1]")
@@ -673,7 +673,7 @@ void bind_local(py::module_& m) {
                                        "Dynamic Window Approach (Fox, Burgard & Thrun 1997).")
       .def(py::init<const DwaParams&, const Footprint&>(), py::arg("params") = DwaParams{},
            py::arg("footprint") = Footprint::rectangle())
-      .def_property_readonly("params", &DwaPlanner::params)
+      .def_property_readonly("params", [](const DwaPlanner& x) { return x.params(); })  // a copy: no unvalidated writes
       .def_property_readonly("footprint", &DwaPlanner::footprint)
       .def_property_readonly("window", &DwaPlanner::window, "dynamic window of the last step");
 }

@@ -310,7 +310,7 @@ A planar range finder ray-cast against a world (all its obstacles, known or not)
 
 Each beam is cast with World.ray_cast (FCL broadphase candidates, exact ray-shape intersection).)doc")
       .def(py::init<const SensorParams&>(), py::arg("params") = SensorParams{})
-      .def_property_readonly("params", &RangeSensor::params)
+      .def_property_readonly("params", [](const RangeSensor& x) { return x.params(); })  // a copy: no unvalidated writes
       .def("beam_angles", [](const RangeSensor& s) { return to_array(s.beam_angles()); },
            "Beam directions in the sensor frame (beams,) [rad].")
       .def("sensor_pose", &RangeSensor::sensor_pose, py::arg("pose"),
@@ -483,7 +483,7 @@ outside the bounds or inside an obstacle.)doc")
       .def_property_readonly("goal", [](const Navigator& n) { return py::make_tuple(n.goal().x(), n.goal().y()); },
                              "[m]")
       .def_property_readonly("footprint", &Navigator::footprint)
-      .def_property_readonly("params", &Navigator::params)
+      .def_property_readonly("params", [](const Navigator& x) { return x.params(); })  // a copy: no unvalidated writes
       .def_property_readonly("inflation_radius", &Navigator::inflation_radius, "c-space inflation in use [m]")
       .def_property_readonly("planner", [](const Navigator& n) { return n.planner().name(); },
                              "the local planner's name")

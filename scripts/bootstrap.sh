@@ -11,7 +11,7 @@ for pkg in "${APT_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing+=("$pkg")
 done
 # python3-venv/python3-dev only matter when the system python is the one in use.
-if command -v python3 >/dev/null && python3 -c 'import venv, sysconfig, os, sys; sys.exit(0 if os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")) else 1)' 2>/dev/null; then
+if command -v python3 >/dev/null && python3 -c 'import venv, ensurepip, sysconfig, os, sys; sys.exit(0 if os.path.exists(os.path.join(sysconfig.get_paths()["include"], "Python.h")) else 1)' 2>/dev/null; then
   filtered=()
   for pkg in "${missing[@]}"; do
     [[ "$pkg" == python3-venv || "$pkg" == python3-dev ]] || filtered+=("$pkg")

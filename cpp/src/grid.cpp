@@ -74,8 +74,12 @@ Cell OccupancyGrid::world_to_cell(const Vec2& p) const {
     throw InvalidArgument("point must be finite, got (" + detail::fmt(p.x()) + ", " +
                           detail::fmt(p.y()) + ")");
   }
-  return {static_cast<int>(std::floor((p.y() - origin_.y()) / resolution_)),
-          static_cast<int>(std::floor((p.x() - origin_.x()) / resolution_))};
+  // Far-away points map to cells far outside the grid rather than overflowing the cast.
+  constexpr double kFar = 1e9;
+  auto index = [&](double offset) {
+    return static_cast<int>(std::clamp(std::floor(offset / resolution_), -kFar, kFar));
+  };
+  return {index(p.y() - origin_.y()), index(p.x() - origin_.x())};
 }
 
 Aabb2 OccupancyGrid::bounds() const {
@@ -87,7 +91,9 @@ OccupancyGrid OccupancyGrid::inflated(double radius) const {
   OccupancyGrid out = *this;
   if (radius == 0.0) return out;
   // Offsets (dr, dc) whose cell centre is within `radius` of the square of cell (0, 0).
-  const int reach = static_cast<int>(std::ceil(radius / resolution_ + 0.5));
+  // A radius wider than the grid blocks it all; clamping also keeps the cast defined.
+  const int reach = static_cast<int>(
+      std::min(std::ceil(radius / resolution_ + 0.5), static_cast<double>(std::max(rows_, cols_))));
   const double r2 = radius * radius * (1.0 + 1e-12);
   std::vector<std::pair<int, int>> kernel;
   for (int dr = -reach; dr <= reach; ++dr) {

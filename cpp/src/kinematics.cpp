@@ -7,6 +7,15 @@
 
 namespace chairnav {
 
+namespace {
+void check_step(const Pose2& p, double v, double w, double dt) {
+  p.validate();
+  require_finite(v, "v");
+  require_finite(w, "w");
+  require_finite(dt, "dt");
+}
+}  // namespace
+
 void UnicycleLimits::validate() const {
   require_positive(max_linear_velocity, "max_linear_velocity");
   require_positive(max_angular_velocity, "max_angular_velocity");
@@ -51,11 +60,13 @@ Pose2 Unicycle::step(const Pose2& pose, const Command& command, double dt,
 }
 
 Pose2 Unicycle::step_euler(const Pose2& p, double v, double w, double dt) {
+  check_step(p, v, w, dt);
   return {p.x + v * std::cos(p.theta) * dt, p.y + v * std::sin(p.theta) * dt,
           wrap_angle(p.theta + w * dt)};
 }
 
 Pose2 Unicycle::step_exact(const Pose2& p, double v, double w, double dt) {
+  check_step(p, v, w, dt);
   const double dtheta = w * dt;
   if (std::abs(dtheta) < 1e-9) {
     // Second-order expansion of the arc avoids dividing by a vanishing w.

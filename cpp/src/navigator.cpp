@@ -29,6 +29,11 @@ void NavigatorParams::validate() const {
   require_positive(goal_tolerance, "goal_tolerance");
   require_non_negative(waypoint_radius, "waypoint_radius");
   require_positive(max_time, "max_time");
+  // The step count must fit its integer; a billion steps is already days of simulation.
+  if (max_time / dt > 1e9) {
+    throw InvalidArgument("max_time / dt must be at most 1e9 steps, got " +
+                          detail::fmt(max_time / dt));
+  }
   // A negative radius selects the automatic one; NaN is a mistake.
   require_finite(inflation_radius, "inflation_radius");
   require_non_negative(inflation_margin, "inflation_margin");

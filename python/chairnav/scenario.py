@@ -201,6 +201,11 @@ def _params(src, key, value, cls_name: str) -> Dict[str, Any]:
                 _number(src, f"{key}.{k}", v)
             elif isinstance(current, (int, float)):
                 _fail(src, f"{key}.{k}", f"expected a number, got {v!r}")
+        try:
+            # Build it once so that a bad value fails here, naming the file and the key.
+            cls(**{str(k): v for k, v in value.items()})
+        except (ValueError, TypeError) as e:
+            _fail(src, key, str(e))
     return {str(k): v for k, v in value.items()}
 
 

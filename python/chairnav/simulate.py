@@ -238,6 +238,9 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
     Run
         Status, per-step arrays, plans and metrics.
     """
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or not 0 <= seed < 2**64:
+        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed!r}")
+    seed = int(seed)
     nav_fields = {n for n in dir(cn.NavigatorParams()) if not n.startswith("_")} - {"validate"}
     unknown = sorted(set(overrides) - nav_fields - _SPECIAL)
     if unknown:

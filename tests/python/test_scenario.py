@@ -81,6 +81,7 @@ def test_load_by_path(tmp_path):
         (("{type: box, center: [5, 4], size: [1, 2]}", "{type: polygon, vertices: [[0, 0], [1, 0]]}"), r"obstacles\[0\]: polygon needs at least 3 vertices, got 2"),
         (("goal: [9, 7]", "goal: [9, 7]\nuse_global_planner: maybe"), r"use_global_planner: expected true or false, got 'maybe'"),
         (("goal: [9, 7]", "goal: [9, 7]\ndt: .nan"), r"dt: expected a finite number"),
+        (("goal: [9, 7]", "goal: [9, 7]\nplanners: {pso: {alpha3: -3}}"), r"planners\.pso: alpha3 must be non-negative, got -3"),
     ],
 )
 def test_broken_files_name_file_key_and_problem(tmp_path, change, message):

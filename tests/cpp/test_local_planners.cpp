@@ -20,21 +20,10 @@
 #include "test_support.hpp"
 
 // Counts heap allocations so a test can check that the PSO control step allocates nothing.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
-#endif
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.hpp"
 
 using namespace chairnav;
+using chairnav::testing::g_allocations;
 using chairnav::testing::expect_throws_with;
 
 namespace {

@@ -14,21 +14,10 @@
 #include "test_support.hpp"
 
 // Counts heap allocations so a test can check that minimize() allocates nothing.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"  // malloc/free pair by design
-#endif
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "allocation_counter.hpp"
 
 using namespace chairnav;
+using chairnav::testing::g_allocations;
 using chairnav::testing::expect_throws_with;
 
 namespace {
@@ -350,4 +339,13 @@ TEST(ParticleSwarm, BadOptionsAndBoundsNameTheValue) {
   const double nan_lower[2] = {std::nan(""), 0};
   expect_throws_with([&] { swarm.minimize([](const double*) { return 0.0; }, nan_lower, upper); },
                      "bounds of dimension 0 must be finite, got [nan, 1]");
+}
+
+TEST(AllocationCounter, CountsHeapAllocations) {
+  // The zero-allocation tests are only as good as the counter behind them.
+  const long before = g_allocations.load();
+  std::vector<double> v(1000, 1.0);
+  volatile double sink = v[999];
+  (void)sink;
+  EXPECT_GE(g_allocations.load() - before, 1);
 }

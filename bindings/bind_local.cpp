@@ -47,7 +47,7 @@ ClearanceBackend backend_from(const std::string& s) {
   throw InvalidArgument("clearance_backend must be 'analytic' or 'fcl', got '" + s + "'");
 }
 
-// UnicycleLimits as keyword arguments (it is not picklable itself, and its repr is the default).
+// UnicycleLimits as keyword arguments, so params' to_dict() holds plain Python values.
 py::dict limits_dict(const UnicycleLimits& l) {
   py::dict d;
   d["max_linear_velocity"] = l.max_linear_velocity;
@@ -55,15 +55,6 @@ py::dict limits_dict(const UnicycleLimits& l) {
   d["max_linear_acceleration"] = l.max_linear_acceleration;
   d["max_angular_acceleration"] = l.max_angular_acceleration;
   return d;
-}
-
-std::string limits_repr(const UnicycleLimits& l) {
-  std::ostringstream s;
-  s << "UnicycleLimits(max_linear_velocity=" << l.max_linear_velocity
-    << ", max_angular_velocity=" << l.max_angular_velocity
-    << ", max_linear_acceleration=" << l.max_linear_acceleration
-    << ", max_angular_acceleration=" << l.max_angular_acceleration << ")";
-  return s.str();
 }
 
 // "Name(a=1, b=2)" from the object's own attributes.
@@ -74,9 +65,7 @@ std::string fields_repr(const py::object& self, const char* name,
   for (std::size_t i = 0; i < fields.size(); ++i) {
     if (i) s << ", ";
     const py::object value = self.attr(fields[i]);
-    s << fields[i] << "="
-      << (py::isinstance<UnicycleLimits>(value) ? limits_repr(value.cast<UnicycleLimits>())
-                                                : py::repr(value).cast<std::string>());
+    s << fields[i] << "=" << py::repr(value).cast<std::string>();
   }
   s << ")";
   return s.str();

@@ -81,6 +81,19 @@ std::vector<Vec2> waypoints(const std::vector<Cell>& path, const OccupancyGrid& 
         throw InvalidArgument("path steps from " + to_string(prev) + " to " + to_string(cell) +
                               ", which is not one of its 8 neighbours");
       }
+      // The planners' rules: a path never enters a blocked cell or cuts a blocked corner. (Its
+      // first cell may be blocked: the chair can stand inside an obstacle's c-space margin.)
+      if (cspace.blocked_unchecked(cell.row, cell.col)) {
+        throw InvalidArgument("path cell " + to_string(cell) + " is blocked");
+      }
+      if (cell.row != prev.row && cell.col != prev.col) {
+        for (const Cell& side : {Cell{prev.row, cell.col}, Cell{cell.row, prev.col}}) {
+          if (cspace.blocked_unchecked(side.row, side.col)) {
+            throw InvalidArgument("path steps diagonally from " + to_string(prev) + " to " +
+                                  to_string(cell) + " past the blocked cell " + to_string(side));
+          }
+        }
+      }
     }
     cells.push_back(cell);
   }

@@ -93,6 +93,18 @@ TEST(Waypoints, RejectsBrokenPathsNamingTheCells) {
   expect_points(waypoints({{0, 0}, {0, 0}, {0, 1}}, g, false), {{1.5, 0.5}});
 }
 
+TEST(Waypoints, RejectsPathsThroughObstaclesButNotFromInsideOne) {
+  OccupancyGrid g(5, 5);
+  g.set_blocked({2, 1});
+  EXPECT_EQ(thrown_message([&] { waypoints({{2, 0}, {2, 1}, {2, 2}}, g); }),
+            "path cell (2, 1) is blocked");
+  EXPECT_EQ(thrown_message([&] { waypoints({{1, 0}, {1, 1}, {2, 2}}, g); }),
+            "path steps diagonally from (1, 1) to (2, 2) past the blocked cell (2, 1)");
+  EXPECT_EQ(thrown_message([&] { waypoints({{3, 0}, {2, 1}}, g); }), "path cell (2, 1) is blocked");
+  // The chair may stand inside an obstacle's c-space margin: the first cell may be blocked.
+  expect_points(waypoints({{2, 1}, {1, 1}, {0, 1}}, g, false), {{1.5, 0.5}});
+}
+
 TEST(LineOfSight, CornerContactCountsAsTouching) {
   OccupancyGrid g(4, 4);
   g.set_blocked({1, 2});

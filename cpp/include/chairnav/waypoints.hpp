@@ -12,7 +12,9 @@ namespace chairnav {
 /// the step direction changes) and the goal, dropping the start cell itself. With
 /// `line_of_sight`, greedily skips way-points while the straight segment between the kept ones
 /// crosses only free cells of `cspace` (the configuration-space grid). An empty path gives no
-/// way-points; a one-cell path gives that cell's centre.
+/// way-points; a one-cell path gives that cell's centre. Throws InvalidArgument naming the cells
+/// for a cell outside `cspace`, a step that is not to one of the 8 neighbours, a blocked cell
+/// after the first, or a diagonal step past a blocked corner.
 std::vector<Vec2> waypoints(const std::vector<Cell>& path, const OccupancyGrid& cspace,
                             bool line_of_sight = true);
 

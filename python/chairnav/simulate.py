@@ -207,8 +207,18 @@ def _goal_point(scn: Any, goal: Any) -> Tuple[float, float]:
             known = ", ".join(sorted(places)) or "none defined"
             raise ValueError(f"unknown place {goal!r} (places: {known})")
         goal = places[goal]
-    gx, gy = (float(v) for v in goal)
-    return gx, gy
+    return _numbers(goal, 2, "goal", "a place name or (x, y) [m]")
+
+
+def _numbers(value: Any, n: int, what: str, expected: str) -> Tuple[float, ...]:
+    """`value` as `n` floats, or a ValueError saying what `what` should have been."""
+    try:
+        out = tuple(float(v) for v in value)
+    except (TypeError, ValueError):
+        out = ()
+    if len(out) != n or isinstance(value, (str, bytes)):
+        raise ValueError(f"{what} must be {expected}, got {value!r}")
+    return out
 
 
 def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) -> Run:
@@ -248,14 +258,20 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
             f"simulate() got an unexpected override {unknown[0]!r} (NavigatorParams fields, or "
             f"{', '.join(sorted(_SPECIAL))})"
         )
-    dt = float(overrides.get("dt", getattr(scn, "dt", 0.1)))
+    dt_raw = overrides.get("dt", getattr(scn, "dt", 0.1))
+    try:
+        dt = float(dt_raw)
+    except (TypeError, ValueError):
+        raise ValueError(f"dt must be a number [s], got {dt_raw!r}") from None
     limits = overrides.get("limits", getattr(scn, "limits", None)) or cn.UnicycleLimits()
     if isinstance(limits, Mapping):
-        limits = cn.UnicycleLimits(**limits)
+        limits = _fill(cn.UnicycleLimits(), limits, "limits")
+    elif not isinstance(limits, cn.UnicycleLimits):
+        raise ValueError(f"limits must be a UnicycleLimits or a dict of its fields, got {limits!r}")
     goal = _goal_point(scn, overrides.get("goal", scn.goal))
     start = overrides.get("start", scn.start)
     if not isinstance(start, cn.Pose2):
-        start = cn.Pose2(*start)
+        start = cn.Pose2(*_numbers(start, 3, "start", "a Pose2 or (x [m], y [m], theta [rad])"))
 
     nav_spec = dict(getattr(scn, "navigator", {}) or {})
     nav_spec.update(overrides.get("navigator", {}) or {})

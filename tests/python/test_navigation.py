@@ -272,6 +272,23 @@ def test_goal_override_by_place_name_and_unknown_overrides():
         simulate(scenario(cn.World()), planner="rrt")
 
 
+@pytest.mark.parametrize(
+    "override, message",
+    [
+        ({"limits": {"top_speed": 1.0}}, r"limits: unknown field 'top_speed' \(fields: max_"),
+        ({"limits": {"max_linear_velocity": -1.0}}, "max_linear_velocity must be positive"),
+        ({"limits": "fast"}, "limits must be a UnicycleLimits or a dict of its fields, got 'fast'"),
+        ({"goal": (1.0, 2.0, 3.0)}, r"goal must be a place name or \(x, y\) \[m\], got \(1.0, 2.0"),
+        ({"goal": 5}, r"goal must be a place name or \(x, y\) \[m\], got 5"),
+        ({"start": (1.0, 2.0)}, r"start must be a Pose2 or \(x \[m\], y \[m\], theta \[rad\]\)"),
+        ({"dt": "fast"}, r"dt must be a number \[s\], got 'fast'"),
+    ],
+)
+def test_malformed_overrides_raise_value_errors_naming_them(override, message):
+    with pytest.raises(ValueError, match=message):
+        simulate(scenario(cn.World()), **override)
+
+
 def test_planner_params_share_dt_and_velocity_limits():
     limits = cn.UnicycleLimits(max_linear_velocity=0.5)
     if not hasattr(cn, "PsoParams"):

@@ -254,6 +254,8 @@ def test_waypoints_in_metres():
     assert cn.line_of_sight(cspace, (1.25, -1.75), (3.25, -1.75))
     with pytest.raises(ValueError, match=r"path steps from \(0, 0\) to \(0, 2\)"):
         cn.waypoints([(0, 0), (0, 2)], grid)
+    with pytest.raises(ValueError, match=r"path cell \(2, 2\) is blocked"):
+        cn.waypoints([(2, 1), (2, 2), (2, 3)], cspace)
     with pytest.raises(ValueError, match="a must be a pair of numbers"):
         cn.line_of_sight(grid, "xy", (0.0, 0.0))
 

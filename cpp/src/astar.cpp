@@ -1,15 +1,18 @@
 // Plain A* with the rules of grid_moves.hpp: the reference D* Lite is tested against. Its open
-// list is a radix heap (keys are exact integers and monotone under the consistent octile
-// heuristic); equal f values come out last-in first-out, i.e. deepest first, which keeps A* from
-// expanding whole plateaus of equally good cells.
+// list holds one stack per distinct f value (key_stack_queue.hpp); equal f values come out
+// last-in first-out, i.e. deepest first, which keeps A* from expanding whole plateaus of equally
+// good cells.
 #include <algorithm>
 #include <cstdint>
+#include <cstdlib>
+#include <memory>
+#include <new>
 #include <vector>
 
 #include "chairnav/dstar_lite.hpp"
 #include "chairnav/grid_moves.hpp"
 #include "chairnav/padded_grid.hpp"
-#include "chairnav/search_queues.hpp"
+#include "chairnav/key_stack_queue.hpp"
 
 namespace chairnav {
 
@@ -35,21 +38,28 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
   constexpr std::uint8_t kClosed = 2;
   constexpr int kMoveShift = 2;
   std::uint8_t* state = pg.mutable_data();
-  // Filled with infinity: one `cand < g` test then also rejects closed vertices, which measured
-  // faster than skipping the fill and testing reached/closed bits per neighbour.
-  std::vector<Cost> g(pg.size(), kInfinity);
-  detail::RadixHeap open;
+  // g holds "infinity" for unreached vertices, so one `cand < g` test also rejects closed ones
+  // (their g is final under the consistent heuristic). It is stored XOR kInfinity: then
+  // "unreached" is all zero bits and calloc's zeroed pages replace an 8-byte fill per cell.
+  struct FreeDeleter {
+    void operator()(Cost* p) const { std::free(p); }
+  };
+  const std::unique_ptr<Cost[], FreeDeleter> g_buf(
+      static_cast<Cost*>(std::calloc(pg.size(), sizeof(Cost))));
+  if (!g_buf) throw std::bad_alloc();
+  Cost* const g = g_buf.get();
+  detail::KeyStackQueue open;
 
   const int s = pg.id(start);
   const int t = pg.id(goal);
-  g[s] = 0;
+  g[s] = 0 ^ kInfinity;
   // Each entry carries its vertex's row, sparing a division per pop.
   open.push(static_cast<std::uint64_t>(detail::octile(start.row, start.col, goal.row, goal.col)), s,
             start.row);
   std::size_t expanded = 0;
   bool found = false;
   while (!open.empty()) {
-    const detail::RadixHeap::Entry top = open.pop();
+    const detail::KeyStackQueue::Entry top = open.pop();
     const int u = top.v;
     // Lazy deletion: a vertex pushed again with a lower cost leaves an older entry behind, which
     // comes out after the vertex is closed.
@@ -62,13 +72,13 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
     ++expanded;
     const int r = top.tag;
     const int c = u - (r + 1) * width - 1;
-    const Cost gu = g[u];
-    auto relax = [&](int k, int wr, int wc) {
+    const Cost gu = g[u] ^ kInfinity;
+    auto relax = [&](int k, int wr, int wc) __attribute__((always_inline)) {
       const int w = u + moves.offset[k];
       const Cost cand = gu + moves.cost[k];
       // Also rejects closed vertices: their cost is already optimal (consistent heuristic).
-      if (cand >= g[w]) return;
-      g[w] = cand;
+      if (cand >= (g[w] ^ kInfinity)) return;
+      g[w] = cand ^ kInfinity;
       state[w] = static_cast<std::uint8_t>(k << kMoveShift);
       const Cost f = cand + detail::octile(wr, wc, goal.row, goal.col);
       open.push(static_cast<std::uint64_t>(f), w, wr);

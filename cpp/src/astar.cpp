@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <memory>
 #include <new>
+#include <stdexcept>
 #include <vector>
 
 #include "chairnav/dstar_lite.hpp"
@@ -31,12 +32,10 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
   detail::PaddedGrid pg(grid);
   const detail::MoveTable& moves = pg.moves();
   const int width = pg.width();
-  // One byte per vertex holds everything but g, so the move loop reads two arrays: bit 0 blocked
-  // (the grid's flag), bit 1 closed, and above them the move (0..7) that reached the vertex, for
-  // the way back.
+  // One byte per vertex besides g: bit 0 blocked (the grid's flag), bit 1 closed. The byte array
+  // stays in cache where g does not, so the move tests read it rather than g.
   constexpr std::uint8_t kBlocked = 1;
   constexpr std::uint8_t kClosed = 2;
-  constexpr int kMoveShift = 2;
   std::uint8_t* state = pg.mutable_data();
   // g holds "infinity" for unreached vertices, so one `cand < g` test also rejects closed ones
   // (their g is final under the consistent heuristic). It is stored XOR kInfinity: then
@@ -79,7 +78,6 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
       // Also rejects closed vertices: their cost is already optimal (consistent heuristic).
       if (cand >= (g[w] ^ kInfinity)) return;
       g[w] = cand ^ kInfinity;
-      state[w] = static_cast<std::uint8_t>(k << kMoveShift);
       const Cost f = cand + detail::octile(wr, wc, goal.row, goal.col);
       open.push(static_cast<std::uint64_t>(f), w, wr);
     };
@@ -99,9 +97,25 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
   }
   out.expanded = expanded;
   if (!found) return out;
-  for (int v = t;; v -= moves.offset[state[v] >> kMoveShift]) {
+  // Back from the goal along exact equalities g(p) + c(p, v) = g(v): such a p lies on an optimal
+  // path (g(p) >= its optimum and g(v) is optimal), so no per-vertex parent is kept.
+  for (int v = t;;) {
     out.path.push_back(pg.cell(v));
     if (v == s) break;
+    const Cost gv = g[v] ^ kInfinity;
+    const bool n = !(state[v - width] & kBlocked);
+    const bool so = !(state[v + width] & kBlocked);
+    const bool we = !(state[v - 1] & kBlocked);
+    const bool ea = !(state[v + 1] & kBlocked);
+    const bool legal[8] = {n, so, we, ea, n && we && !(state[v - width - 1] & kBlocked),
+                           n && ea && !(state[v - width + 1] & kBlocked),
+                           so && we && !(state[v + width - 1] & kBlocked),
+                           so && ea && !(state[v + width + 1] & kBlocked)};
+    int k = 0;
+    while (k < 8 && !(legal[k] && (g[v + moves.offset[k]] ^ kInfinity) + moves.cost[k] == gv)) ++k;
+    // Unreachable while the search invariants hold; a bug must not walk off the grid.
+    if (k == 8) throw std::logic_error("astar: no predecessor on an optimal path");
+    v += moves.offset[k];
   }
   std::reverse(out.path.begin(), out.path.end());
   out.cost = detail::path_length_cells(out.path);

@@ -12,8 +12,8 @@
 
 #include "chairnav/dstar_lite.hpp"
 #include "chairnav/grid_moves.hpp"
-#include "chairnav/padded_grid.hpp"
 #include "chairnav/key_stack_queue.hpp"
+#include "chairnav/padded_grid.hpp"
 
 namespace chairnav {
 

@@ -9,6 +9,7 @@ set(CHAIRNAV_TEST_UNITS
   grid
   kinematics
   dstar_lite
+  search_queues
   waypoints
   pso
   local_planners

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "chairnav/dstar_queue.hpp"
 #include "chairnav/errors.hpp"
 #include "chairnav/grid_moves.hpp"
 #include "chairnav/padded_grid.hpp"
-#include "chairnav/search_queues.hpp"
 
 namespace chairnav {
 
@@ -35,7 +35,7 @@ struct DStarLite::Impl {
   // U, with stale-entry skipping: every UpdateVertex pushes the vertex's current key, and an entry
   // is outdated once its vertex is consistent or min(g, rhs) moved on from its k2. Each entry's
   // tag is its vertex's row, sparing divisions.
-  detail::KeyQueue queue;
+  detail::DStarQueue queue;
   std::size_t compact_at{kMinCompact};  // queue size that triggers dropping outdated entries
   Cost km{0};  // key modifier: sum of h(previous start, new start) over the chair's moves
   std::vector<int> touched;  // update_cells scratch, kept to avoid allocating per call
@@ -70,8 +70,8 @@ struct DStarLite::Impl {
 
   // An entry still stands for its vertex in U. (Of two live-looking entries for one vertex the
   // one with the lower key surfaces first; once the vertex is processed the other is outdated.)
-  bool live(const detail::KeyQueue::Entry& e) const {
-    return node[e.v].g != node[e.v].rhs && e.key.k2 == std::min(node[e.v].g, node[e.v].rhs);
+  bool live(const detail::DStarQueue::Item& e) const {
+    return node[e.v].g != node[e.v].rhs && e.k2 == std::min(node[e.v].g, node[e.v].rhs);
   }
 
   // UpdateVertex(v): a consistent vertex simply leaves its entries to go stale.
@@ -84,7 +84,7 @@ struct DStarLite::Impl {
   // Drops the outdated entries once the queue has doubled since the last time, which bounds the
   // garbage to the live entries' number and costs O(1) per push, amortised.
   [[gnu::noinline]] void compact() {
-    queue.compact([this](const detail::KeyQueue::Entry& e) { return live(e); });
+    queue.compact([this](Cost, const detail::DStarQueue::Item& e) { return live(e); });
     compact_at = std::max(kMinCompact, 2 * queue.size());
   }
 
@@ -124,14 +124,15 @@ struct DStarLite::Impl {
     for (;;) {
       while (!queue.empty() && !live(queue.top())) queue.pop();
       if (queue.empty()) break;
-      const detail::KeyQueue::Entry top = queue.top();  // a copy: pushes below may reallocate
-      if (!(top.key < key(s, start.row, start.col)) && !(node[s].rhs > node[s].g)) break;
+      const detail::DStarQueue::Item top = queue.top();  // a copy: pushes below may reallocate
+      const HeapKey top_key{queue.top_k1(), top.k2};
+      if (!(top_key < key(s, start.row, start.col)) && !(node[s].rhs > node[s].g)) break;
       const int u = top.v;
       const int ur = top.tag;
       const int uc = u - (ur + 1) * width - 1;
       const HeapKey k_new = key(u, ur, uc);
       queue.pop();
-      if (top.key < k_new) {
+      if (top_key < k_new) {
         // The key was computed for an earlier start: re-queue with the current one.
         queue.push(k_new, u, ur);
         continue;

@@ -10,10 +10,13 @@
 #include <limits>
 #include <queue>
 #include <random>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "chairnav/dstar_lite.hpp"
+#include "chairnav/dstar_queue.hpp"
 #include "chairnav/errors.hpp"
 #include "chairnav/grid.hpp"
 
@@ -540,4 +543,52 @@ TEST(DStarLite, MemoryIsSixteenBytesPerCellPlusTheQueue) {
   EXPECT_GE(p.memory_bytes(), padded * 16);
   // The queue holds at most a frontier here, far below one entry per cell.
   EXPECT_LT(p.memory_bytes(), padded * 16 + padded * 24 / 4);
+}
+
+// The queue on its own against an ordered multiset, with what the search rarely does: pushes
+// below the minimum (into the current k1 class and below it), many equal keys, compaction.
+TEST(DStarQueue, TakesKeysOutInExactOrderWhateverThePushes) {
+  std::mt19937_64 rng(11);
+  const int rounds = std::max(1, env_int("CHAIRNAV_DSTAR_CASES", 400) / 4);
+  for (int round = 0; round < rounds; ++round) {
+    detail::DStarQueue q;
+    using Key = std::tuple<std::int64_t, std::int64_t, int>;  // k1, k2, v
+    std::multiset<Key> ref;
+    // Few distinct values: classes and ties are common. Steps mimic k1 = g + h, k2 = g.
+    const std::int64_t span = 1 + static_cast<std::int64_t>(rng() % 12);
+    std::int64_t floor = 0;  // pushes are mostly at or above the last key taken out
+    int next_v = 0;
+    for (int op = 0; op < 400; ++op) {
+      const unsigned what = static_cast<unsigned>(rng() % 16);
+      if (what < 8 || ref.empty()) {
+        const bool below = rng() % 10 == 0;
+        const std::int64_t base = below ? floor / 2 : floor;
+        const std::int64_t k1 = base + static_cast<std::int64_t>(rng() % span);
+        const std::int64_t k2 = std::min<std::int64_t>(k1, static_cast<std::int64_t>(rng() % (span + 2)));
+        q.push({k1, k2}, next_v, -next_v);
+        ref.insert({k1, k2, next_v});
+        ++next_v;
+      } else if (what < 15) {
+        const detail::DStarQueue::Item& top = q.top();
+        const Key& lo = *ref.begin();
+        ASSERT_EQ(q.top_k1(), std::get<0>(lo)) << "round " << round << " op " << op;
+        ASSERT_EQ(top.k2, std::get<1>(lo)) << "round " << round << " op " << op;
+        ASSERT_EQ(top.tag, -top.v);
+        // Equal keys may come out in any order: remove the very entry returned.
+        const auto it = ref.find({q.top_k1(), top.k2, top.v});
+        ASSERT_NE(it, ref.end());
+        floor = q.top_k1();
+        ref.erase(it);
+        q.pop();
+      } else {
+        const int parity = static_cast<int>(rng() % 3);
+        q.compact([&](std::int64_t, const detail::DStarQueue::Item& e) { return e.v % 3 != parity; });
+        for (auto it = ref.begin(); it != ref.end();) {
+          it = std::get<2>(*it) % 3 == parity ? ref.erase(it) : std::next(it);
+        }
+      }
+      ASSERT_EQ(q.size(), ref.size());
+      ASSERT_EQ(q.empty(), ref.empty());
+    }
+  }
 }

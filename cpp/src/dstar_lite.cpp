@@ -58,6 +58,9 @@ struct DStarLite::Impl {
   }
 
   static constexpr std::size_t kMinCompact = 4096;
+  // Row and column steps of the moves in pg.moves() order (N, S, W, E, NW, NE, SW, SE).
+  static constexpr int kMoveRow[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+  static constexpr int kMoveCol[8] = {0, 0, -1, 1, -1, 1, -1, 1};
 
   Cost h(int r, int c) const { return detail::octile(start.row, start.col, r, c); }
 
@@ -110,6 +113,30 @@ struct DStarLite::Impl {
     if (s && e && !b[u + w + 1]) f(u + w + 1, r + 1, c + 1, detail::kDiagonal);
   }
 
+  // The moves of for_moves() out of u that lower their target's rhs below g(u) + step, as bit k
+  // for move k (offsets in pg.moves()). Branch-free: whether a neighbour is free and whether it
+  // improves are coin tosses on a random map, and a mispredicted branch per neighbour cost more
+  // than loading all eight rhs values (three short runs of adjacent memory).
+  [[gnu::always_inline]] inline unsigned improving_moves(int u, Cost gu) const {
+    const std::uint8_t* b = pg.data();
+    const int w = width;
+    const unsigned n = b[u - w] == 0;
+    const unsigned s = b[u + w] == 0;
+    const unsigned we = b[u - 1] == 0;
+    const unsigned e = b[u + 1] == 0;
+    const unsigned legal = n | s << 1 | we << 2 | e << 3 |
+                           (n & we & (b[u - w - 1] == 0)) << 4 |
+                           (n & e & (b[u - w + 1] == 0)) << 5 |
+                           (s & we & (b[u + w - 1] == 0)) << 6 |
+                           (s & e & (b[u + w + 1] == 0)) << 7;
+    const detail::MoveTable& m = pg.moves();
+    unsigned better = 0;
+    for (int k = 0; k < 8; ++k) {
+      better |= static_cast<unsigned>(gu + m.cost[k] < node[u + m.offset[k]].rhs) << k;
+    }
+    return b[u] ? 0u : legal & better;
+  }
+
   // min over successors s' of c(v, s') + g(s'); infinity for a blocked cell (it has no edges).
   Cost best_successor(int v, int r, int c) const {
     Cost best = kInfinity;
@@ -144,12 +171,13 @@ struct DStarLite::Impl {
         const Cost gu = node[u].g;
         // (The goal needs no exclusion here or below: its rhs of 0 is never beaten nor matched
         // by g + step > 0.)
-        for_moves(u, ur, uc, [&](int p, int pr, int pc, Cost step) {
-          if (gu + step < node[p].rhs) {
-            node[p].rhs = gu + step;
-            update_vertex(p, pr, pc);
-          }
-        });
+        const detail::MoveTable& m = pg.moves();
+        for (unsigned moves = improving_moves(u, gu); moves != 0; moves &= moves - 1) {
+          const int k = __builtin_ctz(moves);
+          const int p = u + m.offset[k];
+          node[p].rhs = gu + m.cost[k];
+          update_vertex(p, ur + kMoveRow[k], uc + kMoveCol[k]);
+        }
       } else {
         // Under-consistent: u's old cost was too low; every predecessor that relied on it
         // recomputes its look-ahead.

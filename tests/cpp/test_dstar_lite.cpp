@@ -564,7 +564,8 @@ TEST(DStarQueue, TakesKeysOutInExactOrderWhateverThePushes) {
         const bool below = rng() % 10 == 0;
         const std::int64_t base = below ? floor / 2 : floor;
         const std::int64_t k1 = base + static_cast<std::int64_t>(rng() % span);
-        const std::int64_t k2 = std::min<std::int64_t>(k1, static_cast<std::int64_t>(rng() % (span + 2)));
+        const std::int64_t k2 =
+            std::min<std::int64_t>(k1, static_cast<std::int64_t>(rng() % (span + 2)));
         q.push({k1, k2}, next_v, -next_v);
         ref.insert({k1, k2, next_v});
         ++next_v;
@@ -582,7 +583,8 @@ TEST(DStarQueue, TakesKeysOutInExactOrderWhateverThePushes) {
         q.pop();
       } else {
         const int parity = static_cast<int>(rng() % 3);
-        q.compact([&](std::int64_t, const detail::DStarQueue::Item& e) { return e.v % 3 != parity; });
+        q.compact(
+            [&](std::int64_t, const detail::DStarQueue::Item& e) { return e.v % 3 != parity; });
         for (auto it = ref.begin(); it != ref.end();) {
           it = std::get<2>(*it) % 3 == parity ? ref.erase(it) : std::next(it);
         }

@@ -111,7 +111,8 @@ class DStarQueue {
     std::size_t n = (current_.capacity() + merged_.capacity()) * sizeof(Item);
     for (const Class& c : classes_) n += sizeof(Class) + c.items.capacity() * sizeof(Item);
     n += table_.capacity() * sizeof(Slot) + heap_.capacity() * sizeof(HeapEntry);
-    n += (free_.capacity() + used_.capacity()) * sizeof(int) + runs_.capacity() * sizeof(std::size_t);
+    n += (free_.capacity() + used_.capacity()) * sizeof(int);
+    n += runs_.capacity() * sizeof(std::size_t);
     return n;
   }
 

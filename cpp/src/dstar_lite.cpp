@@ -176,6 +176,12 @@ struct DStarLite::Impl {
           const int k = __builtin_ctz(moves);
           const int p = u + m.offset[k];
           node[p].rhs = gu + m.cost[k];
+          // p is expanded later, reading the rhs of its neighbours; the rows above and below it
+          // are often far from anything touched lately, and their latency showed in profiles.
+          __builtin_prefetch(&node[p - width - 1]);
+          __builtin_prefetch(&node[p - width + 1]);
+          __builtin_prefetch(&node[p + width - 1]);
+          __builtin_prefetch(&node[p + width + 1]);
           update_vertex(p, ur + kMoveRow[k], uc + kMoveCol[k]);
         }
       } else {

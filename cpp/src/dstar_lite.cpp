@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "chairnav/dstar_queue.hpp"
 #include "chairnav/errors.hpp"
 #include "chairnav/grid_moves.hpp"
 #include "chairnav/padded_grid.hpp"
-#include "chairnav/search_queues.hpp"
 
 namespace chairnav {
 
@@ -35,7 +35,7 @@ struct DStarLite::Impl {
   // U, with stale-entry skipping: every UpdateVertex pushes the vertex's current key, and an entry
   // is outdated once its vertex is consistent or min(g, rhs) moved on from its k2. Each entry's
   // tag is its vertex's row, sparing divisions.
-  detail::KeyQueue queue;
+  detail::DStarQueue queue;
   std::size_t compact_at{kMinCompact};  // queue size that triggers dropping outdated entries
   Cost km{0};  // key modifier: sum of h(previous start, new start) over the chair's moves
   std::vector<int> touched;  // update_cells scratch, kept to avoid allocating per call
@@ -58,6 +58,9 @@ struct DStarLite::Impl {
   }
 
   static constexpr std::size_t kMinCompact = 4096;
+  // Row and column steps of the moves in pg.moves() order (N, S, W, E, NW, NE, SW, SE).
+  static constexpr int kMoveRow[8] = {-1, 1, 0, 0, -1, -1, 1, 1};
+  static constexpr int kMoveCol[8] = {0, 0, -1, 1, -1, 1, -1, 1};
 
   Cost h(int r, int c) const { return detail::octile(start.row, start.col, r, c); }
 
@@ -70,8 +73,8 @@ struct DStarLite::Impl {
 
   // An entry still stands for its vertex in U. (Of two live-looking entries for one vertex the
   // one with the lower key surfaces first; once the vertex is processed the other is outdated.)
-  bool live(const detail::KeyQueue::Entry& e) const {
-    return node[e.v].g != node[e.v].rhs && e.key.k2 == std::min(node[e.v].g, node[e.v].rhs);
+  bool live(const detail::DStarQueue::Item& e) const {
+    return node[e.v].g != node[e.v].rhs && e.k2 == std::min(node[e.v].g, node[e.v].rhs);
   }
 
   // UpdateVertex(v): a consistent vertex simply leaves its entries to go stale.
@@ -84,7 +87,7 @@ struct DStarLite::Impl {
   // Drops the outdated entries once the queue has doubled since the last time, which bounds the
   // garbage to the live entries' number and costs O(1) per push, amortised.
   [[gnu::noinline]] void compact() {
-    queue.compact([this](const detail::KeyQueue::Entry& e) { return live(e); });
+    queue.compact([this](Cost, const detail::DStarQueue::Item& e) { return live(e); });
     compact_at = std::max(kMinCompact, 2 * queue.size());
   }
 
@@ -110,6 +113,30 @@ struct DStarLite::Impl {
     if (s && e && !b[u + w + 1]) f(u + w + 1, r + 1, c + 1, detail::kDiagonal);
   }
 
+  // The moves of for_moves() out of u that lower their target's rhs below g(u) + step, as bit k
+  // for move k (offsets in pg.moves()). Branch-free: whether a neighbour is free and whether it
+  // improves are coin tosses on a random map, and a mispredicted branch per neighbour cost more
+  // than loading all eight rhs values (three short runs of adjacent memory).
+  [[gnu::always_inline]] inline unsigned improving_moves(int u, Cost gu) const {
+    const std::uint8_t* b = pg.data();
+    const int w = width;
+    const unsigned n = b[u - w] == 0;
+    const unsigned s = b[u + w] == 0;
+    const unsigned we = b[u - 1] == 0;
+    const unsigned e = b[u + 1] == 0;
+    const unsigned legal = n | s << 1 | we << 2 | e << 3 |
+                           (n & we & (b[u - w - 1] == 0)) << 4 |
+                           (n & e & (b[u - w + 1] == 0)) << 5 |
+                           (s & we & (b[u + w - 1] == 0)) << 6 |
+                           (s & e & (b[u + w + 1] == 0)) << 7;
+    const detail::MoveTable& m = pg.moves();
+    unsigned better = 0;
+    for (int k = 0; k < 8; ++k) {
+      better |= static_cast<unsigned>(gu + m.cost[k] < node[u + m.offset[k]].rhs) << k;
+    }
+    return b[u] ? 0u : legal & better;
+  }
+
   // min over successors s' of c(v, s') + g(s'); infinity for a blocked cell (it has no edges).
   Cost best_successor(int v, int r, int c) const {
     Cost best = kInfinity;
@@ -124,14 +151,15 @@ struct DStarLite::Impl {
     for (;;) {
       while (!queue.empty() && !live(queue.top())) queue.pop();
       if (queue.empty()) break;
-      const detail::KeyQueue::Entry top = queue.top();  // a copy: pushes below may reallocate
-      if (!(top.key < key(s, start.row, start.col)) && !(node[s].rhs > node[s].g)) break;
+      const detail::DStarQueue::Item top = queue.top();  // a copy: pushes below may reallocate
+      const HeapKey top_key{queue.top_k1(), top.k2};
+      if (!(top_key < key(s, start.row, start.col)) && !(node[s].rhs > node[s].g)) break;
       const int u = top.v;
       const int ur = top.tag;
       const int uc = u - (ur + 1) * width - 1;
       const HeapKey k_new = key(u, ur, uc);
       queue.pop();
-      if (top.key < k_new) {
+      if (top_key < k_new) {
         // The key was computed for an earlier start: re-queue with the current one.
         queue.push(k_new, u, ur);
         continue;
@@ -143,12 +171,19 @@ struct DStarLite::Impl {
         const Cost gu = node[u].g;
         // (The goal needs no exclusion here or below: its rhs of 0 is never beaten nor matched
         // by g + step > 0.)
-        for_moves(u, ur, uc, [&](int p, int pr, int pc, Cost step) {
-          if (gu + step < node[p].rhs) {
-            node[p].rhs = gu + step;
-            update_vertex(p, pr, pc);
-          }
-        });
+        const detail::MoveTable& m = pg.moves();
+        for (unsigned moves = improving_moves(u, gu); moves != 0; moves &= moves - 1) {
+          const int k = __builtin_ctz(moves);
+          const int p = u + m.offset[k];
+          node[p].rhs = gu + m.cost[k];
+          // p is expanded later, reading the rhs of its neighbours; the rows above and below it
+          // are often far from anything touched lately, and their latency showed in profiles.
+          __builtin_prefetch(&node[p - width - 1]);
+          __builtin_prefetch(&node[p - width + 1]);
+          __builtin_prefetch(&node[p + width - 1]);
+          __builtin_prefetch(&node[p + width + 1]);
+          update_vertex(p, ur + kMoveRow[k], uc + kMoveCol[k]);
+        }
       } else {
         // Under-consistent: u's old cost was too low; every predecessor that relied on it
         // recomputes its look-ahead.

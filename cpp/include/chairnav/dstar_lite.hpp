@@ -31,13 +31,14 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal);
 ///
 /// The optimised D* Lite of Koenig & Likhachev (2002), Fig. 4: a backward search from the goal,
 /// priorities [min(g, rhs) + h(start, s) + km; min(g, rhs)] with the key modifier km, in exact
-/// lexicographic order. g and rhs live in one flat array; the queue is a radix heap over the
-/// integer keys with stale-entry skipping (no allocation per node once its buffers have grown).
+/// lexicographic order. g and rhs live in one flat array; the queue (dstar_queue.hpp) groups its
+/// entries by their exact k1 and skips stale entries (no allocation per node once its buffers
+/// have grown).
 /// A changed cell updates the rhs of itself and its 8 neighbours: those are exactly the vertices
 /// whose edges it alters, including the diagonals between its orthogonal neighbours whose
 /// corner-cutting status it decides.
 ///
-/// Memory: 16 bytes per cell (g, rhs) plus 24 bytes per queue entry, plus 2 bytes per cell for
+/// Memory: 16 bytes per cell (g, rhs) plus 16 bytes per queue entry, plus 2 bytes per cell for
 /// the grid and its padded search copy. Copies are independent planners (deep copies).
 class DStarLite {
  public:

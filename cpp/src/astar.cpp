@@ -78,6 +78,9 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
       // Also rejects closed vertices: their cost is already optimal (consistent heuristic).
       if (cand >= (g[w] ^ kInfinity)) return;
       g[w] = cand ^ kInfinity;
+      // w's expansion reads the rows above and below it, often far from anything touched lately.
+      __builtin_prefetch(g + w - width);
+      __builtin_prefetch(g + w + width);
       const Cost f = cand + detail::octile(wr, wc, goal.row, goal.col);
       open.push(static_cast<std::uint64_t>(f), w, wr);
     };

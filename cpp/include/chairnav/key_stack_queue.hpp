@@ -35,8 +35,8 @@ class KeyStackQueue {
   void push(std::uint64_t key, int v, int tag) {
     const Item item = pack(v, tag);
     // A third of A*'s pushes go to the key being popped: no hashing for them.
-    if (key == min_key_ && min_stack_ >= 0) {
-      stacks_[static_cast<std::size_t>(min_stack_)].push_back(item);
+    if (key == min_key_ && min_vec_ != nullptr) {
+      min_vec_->push_back(item);
       return;
     }
     std::size_t h = home(key);
@@ -54,7 +54,7 @@ class KeyStackQueue {
 
   /// Removes and returns an entry with the smallest key (the queue must not be empty).
   Entry pop() {
-    std::vector<Item>& stack = stacks_[static_cast<std::size_t>(min_stack_)];
+    std::vector<Item>& stack = *min_vec_;
     const Item item = stack.back();
     stack.pop_back();
     const Entry e{min_key_, static_cast<int>(static_cast<std::uint32_t>(item)),
@@ -104,10 +104,10 @@ class KeyStackQueue {
 
   void cache_min() {
     if (keys_.empty()) {
-      min_stack_ = -1;
+      min_vec_ = nullptr;
     } else {
       min_key_ = keys_.front().key;
-      min_stack_ = keys_.front().stack;
+      min_vec_ = &stacks_[static_cast<std::size_t>(keys_.front().stack)];
     }
   }
 
@@ -153,7 +153,7 @@ class KeyStackQueue {
   std::vector<std::vector<Item>> stacks_;  // one per distinct key alive, plus spares
   std::vector<int> spare_;                // stacks_ not in use
   std::uint64_t min_key_{0};              // keys_.front(), cached
-  int min_stack_{-1};                     // its stack; -1 when the queue is empty
+  std::vector<Item>* min_vec_{nullptr};   // its stack; null when the queue is empty
 };
 
 }  // namespace chairnav::detail

@@ -37,6 +37,7 @@ add_library(chairnav
   cpp/src/pso_planner.cpp
   cpp/src/potential_field_planner.cpp
   cpp/src/dwa_planner.cpp
+  cpp/src/pure_pursuit_planner.cpp
   cpp/src/sensor.cpp
   cpp/src/metrics.cpp
   cpp/src/navigator.cpp

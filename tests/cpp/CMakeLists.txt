@@ -12,6 +12,7 @@ set(CHAIRNAV_TEST_UNITS
   waypoints
   pso
   local_planners
+  pure_pursuit_planner
   sensor
   metrics
   navigator

@@ -205,14 +205,18 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
       // Blocked: the arc leaves less than min_approach_linear_velocity (Nav2's "progress"
       // speed). Nav2 would fail the controller here and leave it to its recovery behaviours;
       // the chair has none, and a chair entering a door slightly askew stops with a front
-      // corner at the margin of the jamb, the pure-pursuit arc forever blocked. So, if turning on
-      // the spot toward the carrot is free, it does that instead (it re-aims the arc).
+      // corner at the margin of the jamb, the pure-pursuit arc forever blocked. So it turns on
+      // the spot instead, toward the carrot when that is free, else away from it (either
+      // re-aims the arc); when neither is free it stays braked.
       if (!step_.rotating && cmd.v < p.min_approach_linear_velocity && step_.bearing != 0.0) {
         const double speed =
             std::min({p.rotate_to_heading_angular_vel, lim.max_angular_velocity,
                       std::sqrt(2.0 * lim.max_angular_acceleration * std::abs(step_.bearing))});
-        const Command turn = window_.clamp({0.0, std::copysign(speed, step_.bearing)});
-        if (turn.v > 0.0 || turn.w != 0.0) {
+        // Toward the carrot first; if that swings the footprint into something, away from it.
+        for (const double side : {1.0, -1.0}) {
+          const Command turn =
+              window_.clamp({0.0, side * std::copysign(speed, step_.bearing)});
+          if (turn.v <= 0.0 && turn.w == 0.0) continue;
           // Checked until it faces the carrot (the next steps re-aim the arc), and at least for
           // a period and the stop after it: a longer check would turn past the carrot into
           // what lies beyond, e.g. the other jamb.
@@ -230,6 +234,7 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
             step_.unblocking = true;
             diagnostics_.feasible = true;
             diagnostics_.clearance = std::min(start_clearance, spin.min_clearance);
+            break;
           }
         }
       }

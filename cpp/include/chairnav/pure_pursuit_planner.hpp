@@ -87,9 +87,10 @@ struct PurePursuitParams {
   /// controller; here the whole stopping distance is checked (a carrot nearer than it would
   /// leave part of the stop unchecked) and the command is scaled down, on the same arc, to the
   /// fastest one from which the chair can still stop before the contact. Where that leaves less
-  /// than min_approach_linear_velocity (the arc is blocked), the chair turns on the spot toward
-  /// the carrot when that turn is free: chairnav has no recovery behaviours to stand in for
-  /// Nav2's failing controller, and a blocked arc would otherwise hold the chair for good.
+  /// than min_approach_linear_velocity (the arc is blocked), the chair turns on the spot, toward
+  /// the carrot when that turn is free, else away from it: chairnav has no recovery behaviours
+  /// to stand in for Nav2's failing controller, and a blocked arc would otherwise hold the chair
+  /// for good.
   bool use_collision_detection{true};
   double max_allowed_time_to_collision{1.0};  ///< [s] (Nav2: 1.0)
   double safety_margin{0.05};  ///< clearance that counts as contact [m] (as DwaParams's)
@@ -120,7 +121,7 @@ struct PurePursuitStep {
   /// Factor (in [0, 1]) the collision check scaled the command by; 1 when it did not brake.
   double braking_scale{1.0};
   /// The braked arc was blocked (below min_approach_linear_velocity) and the chair turns on the
-  /// spot toward the carrot instead (see PurePursuitParams::use_collision_detection).
+  /// spot instead (see PurePursuitParams::use_collision_detection).
   bool unblocking{false};
 };
 

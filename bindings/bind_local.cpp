@@ -1,4 +1,5 @@
-// Bindings for the generic PSO optimiser and the local planners (PSO, potential field, DWA).
+// Bindings for the generic PSO optimiser and the local planners (PSO, potential field, DWA,
+// Regulated Pure Pursuit).
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "chairnav/potential_field_planner.hpp"
 #include "chairnav/pso.hpp"
 #include "chairnav/pso_planner.hpp"
+#include "chairnav/pure_pursuit_planner.hpp"
 
 namespace py = pybind11;
 using namespace chairnav;
@@ -107,6 +109,31 @@ const std::vector<const char*> kDwaParamFields = {
     "dt",            "limits",          "horizon",          "v_samples",
     "w_samples",     "heading_weight",  "clearance_weight", "velocity_weight",
     "clearance_cap", "braking_deceleration", "safety_margin", "clearance_backend"};
+
+const std::vector<const char*> kRppParamFields = {
+    "dt",
+    "limits",
+    "desired_linear_vel",
+    "lookahead_dist",
+    "use_velocity_scaled_lookahead_dist",
+    "min_lookahead_dist",
+    "max_lookahead_dist",
+    "lookahead_time",
+    "use_regulated_linear_velocity_scaling",
+    "regulated_linear_scaling_min_radius",
+    "regulated_linear_scaling_min_speed",
+    "use_cost_regulated_linear_velocity_scaling",
+    "cost_scaling_dist",
+    "cost_scaling_gain",
+    "min_approach_linear_velocity",
+    "approach_velocity_scaling_dist",
+    "use_rotate_to_heading",
+    "rotate_to_heading_min_angle",
+    "rotate_to_heading_angular_vel",
+    "use_collision_detection",
+    "max_allowed_time_to_collision",
+    "safety_margin",
+    "clearance_backend"};
 
 // Pickling and copying through the keyword constructor.
 template <class T>
@@ -349,7 +376,7 @@ void bind_local(py::module_& m) {
            "Fastest speed of any footprint point for the command (v, w) [m/s].");
 
   py::class_<LocalPlanner>(m, "LocalPlanner", py::dynamic_attr(),
-                           "A local motion planner (PSO, potential field, DWA).")
+                           "A local motion planner (PSO, potential field, DWA, pure pursuit).")
       .def(
           "compute",
           [](const py::object& self, const Pose2& pose, const py::object& waypoint,
@@ -364,7 +391,8 @@ void bind_local(py::module_& m) {
       .def_property_readonly("diagnostics", &LocalPlanner::diagnostics,
                              "Diagnostics of the last compute().")
       .def("reset", &LocalPlanner::reset, "Forget warm-start state; restart the random stream.")
-      .def_property_readonly("name", &LocalPlanner::name, "'pso', 'potential-field' or 'dwa'");
+      .def_property_readonly("name", &LocalPlanner::name,
+                             "'pso', 'potential-field', 'dwa' or 'pure-pursuit'");
 
   // ------------------------------------------------------------------------------------------
   // PSO planner
@@ -665,6 +693,178 @@ void bind_local(py::module_& m) {
       .def_property_readonly("params", [](const DwaPlanner& x) { return x.params(); })  // a copy: no unvalidated writes
       .def_property_readonly("footprint", &DwaPlanner::footprint)
       .def_property_readonly("window", &DwaPlanner::window, "dynamic window of the last step");
+
+  // ------------------------------------------------------------------------------------------
+  // Regulated Pure Pursuit
+  const PurePursuitParams rd{};
+  py::class_<PurePursuitParams> rpp_params(
+      m, "PurePursuitParams",
+      "Parameters of PurePursuitPlanner (Nav2's Regulated Pure Pursuit; field names follow "
+      "Nav2's, defaults are Nav2's scaled to a 0.8 m/s chair).");
+  rpp_params
+      .def(py::init([](double dt, const UnicycleLimits& limits, double desired_linear_vel,
+                       double lookahead_dist, bool use_velocity_scaled_lookahead_dist,
+                       double min_lookahead_dist, double max_lookahead_dist, double lookahead_time,
+                       bool use_regulated_linear_velocity_scaling,
+                       double regulated_linear_scaling_min_radius,
+                       double regulated_linear_scaling_min_speed,
+                       bool use_cost_regulated_linear_velocity_scaling, double cost_scaling_dist,
+                       double cost_scaling_gain, double min_approach_linear_velocity,
+                       double approach_velocity_scaling_dist, bool use_rotate_to_heading,
+                       double rotate_to_heading_min_angle, double rotate_to_heading_angular_vel,
+                       bool use_collision_detection, double max_allowed_time_to_collision,
+                       double safety_margin, const std::string& clearance_backend) {
+             PurePursuitParams p;
+             p.dt = dt;
+             p.limits = limits;
+             p.desired_linear_vel = desired_linear_vel;
+             p.lookahead_dist = lookahead_dist;
+             p.use_velocity_scaled_lookahead_dist = use_velocity_scaled_lookahead_dist;
+             p.min_lookahead_dist = min_lookahead_dist;
+             p.max_lookahead_dist = max_lookahead_dist;
+             p.lookahead_time = lookahead_time;
+             p.use_regulated_linear_velocity_scaling = use_regulated_linear_velocity_scaling;
+             p.regulated_linear_scaling_min_radius = regulated_linear_scaling_min_radius;
+             p.regulated_linear_scaling_min_speed = regulated_linear_scaling_min_speed;
+             p.use_cost_regulated_linear_velocity_scaling =
+                 use_cost_regulated_linear_velocity_scaling;
+             p.cost_scaling_dist = cost_scaling_dist;
+             p.cost_scaling_gain = cost_scaling_gain;
+             p.min_approach_linear_velocity = min_approach_linear_velocity;
+             p.approach_velocity_scaling_dist = approach_velocity_scaling_dist;
+             p.use_rotate_to_heading = use_rotate_to_heading;
+             p.rotate_to_heading_min_angle = rotate_to_heading_min_angle;
+             p.rotate_to_heading_angular_vel = rotate_to_heading_angular_vel;
+             p.use_collision_detection = use_collision_detection;
+             p.max_allowed_time_to_collision = max_allowed_time_to_collision;
+             p.safety_margin = safety_margin;
+             p.clearance_backend = backend_from(clearance_backend);
+             p.validate();
+             return p;
+           }),
+           py::arg("dt") = rd.dt, py::arg("limits") = rd.limits,
+           py::arg("desired_linear_vel") = rd.desired_linear_vel,
+           py::arg("lookahead_dist") = rd.lookahead_dist,
+           py::arg("use_velocity_scaled_lookahead_dist") = rd.use_velocity_scaled_lookahead_dist,
+           py::arg("min_lookahead_dist") = rd.min_lookahead_dist,
+           py::arg("max_lookahead_dist") = rd.max_lookahead_dist,
+           py::arg("lookahead_time") = rd.lookahead_time,
+           py::arg("use_regulated_linear_velocity_scaling") =
+               rd.use_regulated_linear_velocity_scaling,
+           py::arg("regulated_linear_scaling_min_radius") = rd.regulated_linear_scaling_min_radius,
+           py::arg("regulated_linear_scaling_min_speed") = rd.regulated_linear_scaling_min_speed,
+           py::arg("use_cost_regulated_linear_velocity_scaling") =
+               rd.use_cost_regulated_linear_velocity_scaling,
+           py::arg("cost_scaling_dist") = rd.cost_scaling_dist,
+           py::arg("cost_scaling_gain") = rd.cost_scaling_gain,
+           py::arg("min_approach_linear_velocity") = rd.min_approach_linear_velocity,
+           py::arg("approach_velocity_scaling_dist") = rd.approach_velocity_scaling_dist,
+           py::arg("use_rotate_to_heading") = rd.use_rotate_to_heading,
+           py::arg("rotate_to_heading_min_angle") = rd.rotate_to_heading_min_angle,
+           py::arg("rotate_to_heading_angular_vel") = rd.rotate_to_heading_angular_vel,
+           py::arg("use_collision_detection") = rd.use_collision_detection,
+           py::arg("max_allowed_time_to_collision") = rd.max_allowed_time_to_collision,
+           py::arg("safety_margin") = rd.safety_margin,
+           py::arg("clearance_backend") = to_string(rd.clearance_backend),
+           "dt [s]; limits (finite accelerations by default: 1 m/s^2, 3.2 rad/s^2); "
+           "desired_linear_vel [m/s]; lookahead_dist [m], or with "
+           "use_velocity_scaled_lookahead_dist clamp(v * lookahead_time [s], min_lookahead_dist, "
+           "max_lookahead_dist) [m]; curvature regulation below "
+           "regulated_linear_scaling_min_radius [m], floored at regulated_linear_scaling_min_speed "
+           "[m/s]; proximity regulation within cost_scaling_dist [m] of an obstacle, times "
+           "cost_scaling_gain [1] (at most 1); approach regulation within "
+           "approach_velocity_scaling_dist [m] of the way-point, at least "
+           "min_approach_linear_velocity [m/s]; rotate on the spot beyond "
+           "rotate_to_heading_min_angle [rad] at rotate_to_heading_angular_vel [rad/s]; collision "
+           "check of the commanded arc over max_allowed_time_to_collision [s] with safety_margin "
+           "[m]; clearance_backend ('analytic' | 'fcl').")
+      .def_readwrite("dt", &PurePursuitParams::dt, "[s]")
+      .def_readwrite("limits", &PurePursuitParams::limits)
+      .def_readwrite("desired_linear_vel", &PurePursuitParams::desired_linear_vel, "[m/s]")
+      .def_readwrite("lookahead_dist", &PurePursuitParams::lookahead_dist, "[m]")
+      .def_readwrite("use_velocity_scaled_lookahead_dist",
+                     &PurePursuitParams::use_velocity_scaled_lookahead_dist)
+      .def_readwrite("min_lookahead_dist", &PurePursuitParams::min_lookahead_dist, "[m]")
+      .def_readwrite("max_lookahead_dist", &PurePursuitParams::max_lookahead_dist, "[m]")
+      .def_readwrite("lookahead_time", &PurePursuitParams::lookahead_time, "[s]")
+      .def_readwrite("use_regulated_linear_velocity_scaling",
+                     &PurePursuitParams::use_regulated_linear_velocity_scaling)
+      .def_readwrite("regulated_linear_scaling_min_radius",
+                     &PurePursuitParams::regulated_linear_scaling_min_radius, "[m]")
+      .def_readwrite("regulated_linear_scaling_min_speed",
+                     &PurePursuitParams::regulated_linear_scaling_min_speed, "[m/s]")
+      .def_readwrite("use_cost_regulated_linear_velocity_scaling",
+                     &PurePursuitParams::use_cost_regulated_linear_velocity_scaling)
+      .def_readwrite("cost_scaling_dist", &PurePursuitParams::cost_scaling_dist, "[m]")
+      .def_readwrite("cost_scaling_gain", &PurePursuitParams::cost_scaling_gain, "[1]")
+      .def_readwrite("min_approach_linear_velocity",
+                     &PurePursuitParams::min_approach_linear_velocity, "[m/s]")
+      .def_readwrite("approach_velocity_scaling_dist",
+                     &PurePursuitParams::approach_velocity_scaling_dist, "[m]")
+      .def_readwrite("use_rotate_to_heading", &PurePursuitParams::use_rotate_to_heading)
+      .def_readwrite("rotate_to_heading_min_angle",
+                     &PurePursuitParams::rotate_to_heading_min_angle, "[rad]")
+      .def_readwrite("rotate_to_heading_angular_vel",
+                     &PurePursuitParams::rotate_to_heading_angular_vel, "[rad/s]")
+      .def_readwrite("use_collision_detection", &PurePursuitParams::use_collision_detection)
+      .def_readwrite("max_allowed_time_to_collision",
+                     &PurePursuitParams::max_allowed_time_to_collision, "[s]")
+      .def_readwrite("safety_margin", &PurePursuitParams::safety_margin, "[m]")
+      .def_property(
+          "clearance_backend",
+          [](const PurePursuitParams& p) { return std::string(to_string(p.clearance_backend)); },
+          [](PurePursuitParams& p, const std::string& s) { p.clearance_backend = backend_from(s); },
+          "'analytic' | 'fcl'")
+      .def("validate", &PurePursuitParams::validate, "Raise ValueError naming the first bad field.")
+      .def("__repr__", [](const py::object& self) {
+        return fields_repr(self, "PurePursuitParams", kRppParamFields);
+      });
+  add_state(rpp_params, kRppParamFields);
+
+  py::class_<PurePursuitStep>(m, "PurePursuitStep",
+                              "What the last compute() of a PurePursuitPlanner did.")
+      .def_readonly("lookahead", &PurePursuitStep::lookahead, "L in use [m]")
+      .def_readonly("carrot", &PurePursuitStep::carrot, "look-ahead point (x, y) [m]")
+      .def_readonly("carrot_distance", &PurePursuitStep::carrot_distance,
+                    "distance to the carrot, the L of the curvature [m]")
+      .def_readonly("bearing", &PurePursuitStep::bearing, "carrot direction minus heading [rad]")
+      .def_readonly("curvature", &PurePursuitStep::curvature, "2 sin(bearing) / L [1/m]")
+      .def_readonly("rotating", &PurePursuitStep::rotating, "turning on the spot")
+      .def_readonly("curvature_velocity", &PurePursuitStep::curvature_velocity, "[m/s]")
+      .def_readonly("proximity_velocity", &PurePursuitStep::proximity_velocity, "[m/s]")
+      .def_readonly("approach_velocity", &PurePursuitStep::approach_velocity, "[m/s]")
+      .def_readonly("regulated_velocity", &PurePursuitStep::regulated_velocity,
+                    "regulated speed before the window and the collision check [m/s]")
+      .def_readonly("start_clearance", &PurePursuitStep::start_clearance,
+                    "footprint clearance at the pose [m] (inf: none near)")
+      .def_readonly("collision_time", &PurePursuitStep::collision_time,
+                    "first predicted contact on the commanded arc [s] (inf: none)")
+      .def_readonly("braking_scale", &PurePursuitStep::braking_scale,
+                    "factor the collision check scaled the command by (1: no braking)")
+      .def_readonly("unblocking", &PurePursuitStep::unblocking,
+                    "the arc was blocked: turning on the spot instead")
+      .def("__repr__", [](const PurePursuitStep& s) {
+        std::ostringstream o;
+        o << "PurePursuitStep(lookahead=" << s.lookahead << ", curvature=" << s.curvature
+          << ", rotating=" << (s.rotating ? "True" : "False")
+          << ", regulated_velocity=" << s.regulated_velocity
+          << ", braking_scale=" << s.braking_scale << ")";
+        return o.str();
+      });
+
+  py::class_<PurePursuitPlanner, LocalPlanner>(
+      m, "PurePursuitPlanner", py::dynamic_attr(),
+      "Regulated Pure Pursuit (Macenski et al. 2023; ROS 2 Nav2's RPP controller) toward the "
+      "way-point: k = 2 sin(alpha) / L, speed regulated by curvature, proximity and approach, "
+      "rotation on the spot, braking on a predicted collision.")
+      .def(py::init<const PurePursuitParams&, const Footprint&>(),
+           py::arg("params") = PurePursuitParams{}, py::arg("footprint") = Footprint::rectangle())
+      .def_property_readonly("params", [](const PurePursuitPlanner& x) { return x.params(); })  // a copy: no unvalidated writes
+      .def_property_readonly("footprint", &PurePursuitPlanner::footprint)
+      .def_property_readonly("window", &PurePursuitPlanner::window,
+                             "acceleration window of the last step")
+      .def_property_readonly("last_step", &PurePursuitPlanner::last_step,
+                             "look-ahead, curvature and regulations of the last compute()");
 }
 
 }  // namespace chairnav_py

@@ -16,6 +16,7 @@
 #include "chairnav/sensor.hpp"
 
 #include "chairnav/dwa_planner.hpp"
+#include "chairnav/pure_pursuit_planner.hpp"
 #include "chairnav/potential_field_planner.hpp"
 #include "chairnav/pso_planner.hpp"
 
@@ -228,8 +229,13 @@ std::unique_ptr<LocalPlanner> make_planner(const std::string& name, const py::ob
     return std::make_unique<DwaPlanner>(
         planner_params<DwaParams>(params, "DwaParams", name, nav, seed), fp);
   }
+  if (name == "pure-pursuit") {
+    return std::make_unique<PurePursuitPlanner>(
+        planner_params<PurePursuitParams>(params, "PurePursuitParams", name, nav, seed), fp);
+  }
   throw InvalidArgument("unknown planner \"" + name +
-                        "\" (expected \"pso\", \"potential-field\" or \"dwa\")");
+                        "\" (expected \"pso\", \"potential-field\", \"dwa\" or "
+                        "\"pure-pursuit\")");
 }
 
 std::string sensor_repr(const SensorParams& p) {
@@ -459,8 +465,8 @@ and re-plan when the path is blocked. The local planner and D* Lite see only the
            py::arg("params") = py::none(), py::arg("seed") = py::none(), R"doc(
 world: the true World (known + unknown obstacles; copied); bounds ((xmin, xmax), (ymin, ymax)) [m]
 and resolution [m/cell] of the planning grid; footprint: the chair; start: Pose2 or (x, y, theta);
-goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" with its params object (PsoParams,
-PotentialFieldParams, DwaParams; None: its defaults with the navigator's dt and velocity limits,
+goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" | "pure-pursuit" with its params
+object (PsoParams, PotentialFieldParams, DwaParams, PurePursuitParams; None: its defaults with the navigator's dt and velocity limits,
 acceleration limits no looser than the navigator's; otherwise its dt must equal the navigator's
 and its limits must not exceed them); sensor: SensorParams; params: NavigatorParams; seed
 (optional) replaces the planner's and the sensor's seeds. Raises ValueError for a start or goal

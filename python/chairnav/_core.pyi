@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArcCheck', 'Command', 'CommandWindow', 'DStarLite', 'DistanceResult', 'DwaParams', 'DwaPlanner', 'Footprint', 'Integration', 'LocalClearance', 'LocalPlanner', 'Metrics', 'Navigator', 'NavigatorParams', 'Obstacle', 'OccupancyGrid', 'ParticleSwarm', 'PlannerDiagnostics', 'Pose2', 'PotentialFieldParams', 'PotentialFieldPlanner', 'PsoCandidate', 'PsoOptions', 'PsoParams', 'PsoPlanner', 'PsoResult', 'RangeSensor', 'RayHit', 'Scan', 'SensorParams', 'Unicycle', 'UnicycleLimits', 'World', 'angle_difference', 'astar', 'compute_metrics', 'line_of_sight', 'waypoints', 'wrap_angle']
+__all__: list[str] = ['ArcCheck', 'Command', 'CommandWindow', 'DStarLite', 'DistanceResult', 'DwaParams', 'DwaPlanner', 'Footprint', 'Integration', 'LocalClearance', 'LocalPlanner', 'Metrics', 'Navigator', 'NavigatorParams', 'Obstacle', 'OccupancyGrid', 'ParticleSwarm', 'PlannerDiagnostics', 'Pose2', 'PotentialFieldParams', 'PotentialFieldPlanner', 'PsoCandidate', 'PsoOptions', 'PsoParams', 'PsoPlanner', 'PsoResult', 'PurePursuitParams', 'PurePursuitPlanner', 'PurePursuitStep', 'RangeSensor', 'RayHit', 'Scan', 'SensorParams', 'Unicycle', 'UnicycleLimits', 'World', 'angle_difference', 'astar', 'compute_metrics', 'line_of_sight', 'waypoints', 'wrap_angle']
 class Pose2:
     """
     Planar pose of the chair's reference point (axle centre).
@@ -944,7 +944,7 @@ class LocalClearance:
         ...
 class LocalPlanner:
     """
-    A local motion planner (PSO, potential field, DWA).
+    A local motion planner (PSO, potential field, DWA, pure pursuit).
     """
     def compute(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ...) -> Command:
         """
@@ -962,7 +962,7 @@ class LocalPlanner:
     @property
     def name(self) -> str:
         """
-        'pso', 'potential-field' or 'dwa'
+        'pso', 'potential-field', 'dwa' or 'pure-pursuit'
         """
 class PsoParams:
     """
@@ -1464,6 +1464,272 @@ class DwaPlanner(LocalPlanner):
         """
         dynamic window of the last step
         """
+class PurePursuitParams:
+    """
+    Parameters of PurePursuitPlanner (Nav2's Regulated Pure Pursuit; field names follow Nav2's, defaults are Nav2's scaled to a 0.8 m/s chair).
+    """
+    limits: UnicycleLimits
+    use_collision_detection: bool
+    use_cost_regulated_linear_velocity_scaling: bool
+    use_regulated_linear_velocity_scaling: bool
+    use_rotate_to_heading: bool
+    use_velocity_scaled_lookahead_dist: bool
+    def __copy__(self) -> PurePursuitParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> PurePursuitParams:
+        ...
+    def __getstate__(self) -> dict:
+        ...
+    def __init__(self, dt: typing.SupportsFloat | typing.SupportsIndex = 0.1, limits: UnicycleLimits = ..., desired_linear_vel: typing.SupportsFloat | typing.SupportsIndex = 0.8, lookahead_dist: typing.SupportsFloat | typing.SupportsIndex = 0.96, use_velocity_scaled_lookahead_dist: bool = False, min_lookahead_dist: typing.SupportsFloat | typing.SupportsIndex = 0.48, max_lookahead_dist: typing.SupportsFloat | typing.SupportsIndex = 1.44, lookahead_time: typing.SupportsFloat | typing.SupportsIndex = 1.5, use_regulated_linear_velocity_scaling: bool = True, regulated_linear_scaling_min_radius: typing.SupportsFloat | typing.SupportsIndex = 1.44, regulated_linear_scaling_min_speed: typing.SupportsFloat | typing.SupportsIndex = 0.4, use_cost_regulated_linear_velocity_scaling: bool = True, cost_scaling_dist: typing.SupportsFloat | typing.SupportsIndex = 0.48, cost_scaling_gain: typing.SupportsFloat | typing.SupportsIndex = 1.0, min_approach_linear_velocity: typing.SupportsFloat | typing.SupportsIndex = 0.08, approach_velocity_scaling_dist: typing.SupportsFloat | typing.SupportsIndex = 0.6, use_rotate_to_heading: bool = True, rotate_to_heading_min_angle: typing.SupportsFloat | typing.SupportsIndex = 0.785, rotate_to_heading_angular_vel: typing.SupportsFloat | typing.SupportsIndex = 1.5, use_collision_detection: bool = True, max_allowed_time_to_collision: typing.SupportsFloat | typing.SupportsIndex = 1.0, safety_margin: typing.SupportsFloat | typing.SupportsIndex = 0.05, clearance_backend: str = 'fcl') -> None:
+        """
+        dt [s]; limits (finite accelerations by default: 1 m/s^2, 3.2 rad/s^2); desired_linear_vel [m/s]; lookahead_dist [m], or with use_velocity_scaled_lookahead_dist clamp(v * lookahead_time [s], min_lookahead_dist, max_lookahead_dist) [m]; curvature regulation below regulated_linear_scaling_min_radius [m], floored at regulated_linear_scaling_min_speed [m/s]; proximity regulation within cost_scaling_dist [m] of an obstacle, times cost_scaling_gain [1] (at most 1); approach regulation within approach_velocity_scaling_dist [m] of the way-point, at least min_approach_linear_velocity [m/s]; rotate on the spot beyond rotate_to_heading_min_angle [rad] at rotate_to_heading_angular_vel [rad/s]; collision check of the commanded arc over max_allowed_time_to_collision [s] with safety_margin [m]; clearance_backend ('analytic' | 'fcl').
+        """
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, arg0: dict) -> None:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict (keyword arguments of the constructor; limits as a dict).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def approach_velocity_scaling_dist(self) -> float:
+        """
+        [m]
+        """
+    @approach_velocity_scaling_dist.setter
+    def approach_velocity_scaling_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def clearance_backend(self) -> str:
+        """
+        'analytic' | 'fcl'
+        """
+    @clearance_backend.setter
+    def clearance_backend(self, arg1: str) -> None:
+        ...
+    @property
+    def cost_scaling_dist(self) -> float:
+        """
+        [m]
+        """
+    @cost_scaling_dist.setter
+    def cost_scaling_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cost_scaling_gain(self) -> float:
+        """
+        [1]
+        """
+    @cost_scaling_gain.setter
+    def cost_scaling_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def desired_linear_vel(self) -> float:
+        """
+        [m/s]
+        """
+    @desired_linear_vel.setter
+    def desired_linear_vel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        [s]
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lookahead_dist(self) -> float:
+        """
+        [m]
+        """
+    @lookahead_dist.setter
+    def lookahead_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lookahead_time(self) -> float:
+        """
+        [s]
+        """
+    @lookahead_time.setter
+    def lookahead_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_allowed_time_to_collision(self) -> float:
+        """
+        [s]
+        """
+    @max_allowed_time_to_collision.setter
+    def max_allowed_time_to_collision(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_lookahead_dist(self) -> float:
+        """
+        [m]
+        """
+    @max_lookahead_dist.setter
+    def max_lookahead_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_approach_linear_velocity(self) -> float:
+        """
+        [m/s]
+        """
+    @min_approach_linear_velocity.setter
+    def min_approach_linear_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_lookahead_dist(self) -> float:
+        """
+        [m]
+        """
+    @min_lookahead_dist.setter
+    def min_lookahead_dist(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def regulated_linear_scaling_min_radius(self) -> float:
+        """
+        [m]
+        """
+    @regulated_linear_scaling_min_radius.setter
+    def regulated_linear_scaling_min_radius(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def regulated_linear_scaling_min_speed(self) -> float:
+        """
+        [m/s]
+        """
+    @regulated_linear_scaling_min_speed.setter
+    def regulated_linear_scaling_min_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rotate_to_heading_angular_vel(self) -> float:
+        """
+        [rad/s]
+        """
+    @rotate_to_heading_angular_vel.setter
+    def rotate_to_heading_angular_vel(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rotate_to_heading_min_angle(self) -> float:
+        """
+        [rad]
+        """
+    @rotate_to_heading_min_angle.setter
+    def rotate_to_heading_min_angle(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safety_margin(self) -> float:
+        """
+        [m]
+        """
+    @safety_margin.setter
+    def safety_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PurePursuitStep:
+    """
+    What the last compute() of a PurePursuitPlanner did.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def approach_velocity(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def bearing(self) -> float:
+        """
+        carrot direction minus heading [rad]
+        """
+    @property
+    def braking_scale(self) -> float:
+        """
+        factor the collision check scaled the command by (1: no braking)
+        """
+    @property
+    def carrot(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        look-ahead point (x, y) [m]
+        """
+    @property
+    def carrot_distance(self) -> float:
+        """
+        distance to the carrot, the L of the curvature [m]
+        """
+    @property
+    def collision_time(self) -> float:
+        """
+        first predicted contact on the commanded arc [s] (inf: none)
+        """
+    @property
+    def curvature(self) -> float:
+        """
+        2 sin(bearing) / L [1/m]
+        """
+    @property
+    def curvature_velocity(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def lookahead(self) -> float:
+        """
+        L in use [m]
+        """
+    @property
+    def proximity_velocity(self) -> float:
+        """
+        [m/s]
+        """
+    @property
+    def regulated_velocity(self) -> float:
+        """
+        regulated speed before the window and the collision check [m/s]
+        """
+    @property
+    def rotating(self) -> bool:
+        """
+        turning on the spot
+        """
+    @property
+    def start_clearance(self) -> float:
+        """
+        footprint clearance at the pose [m] (inf: none near)
+        """
+    @property
+    def unblocking(self) -> bool:
+        """
+        the arc was blocked: turning on the spot instead
+        """
+class PurePursuitPlanner(LocalPlanner):
+    """
+    Regulated Pure Pursuit (Macenski et al. 2023; ROS 2 Nav2's RPP controller) toward the way-point: k = 2 sin(alpha) / L, speed regulated by curvature, proximity and approach, rotation on the spot, braking on a predicted collision.
+    """
+    def __init__(self, params: PurePursuitParams = ..., footprint: Footprint = ...) -> None:
+        ...
+    @property
+    def footprint(self) -> Footprint:
+        ...
+    @property
+    def last_step(self) -> PurePursuitStep:
+        """
+        look-ahead, curvature and regulations of the last compute()
+        """
+    @property
+    def params(self) -> PurePursuitParams:
+        ...
+    @property
+    def window(self) -> CommandWindow:
+        """
+        acceleration window of the last step
+        """
 class SensorParams:
     """
     Range-finder parameters.
@@ -1774,8 +2040,8 @@ class Navigator:
         """
         world: the true World (known + unknown obstacles; copied); bounds ((xmin, xmax), (ymin, ymax)) [m]
         and resolution [m/cell] of the planning grid; footprint: the chair; start: Pose2 or (x, y, theta);
-        goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" with its params object (PsoParams,
-        PotentialFieldParams, DwaParams; None: its defaults with the navigator's dt and velocity limits,
+        goal (x, y) [m]; planner "pso" | "potential-field" | "dwa" | "pure-pursuit" with its params
+        object (PsoParams, PotentialFieldParams, DwaParams, PurePursuitParams; None: its defaults with the navigator's dt and velocity limits,
         acceleration limits no looser than the navigator's; otherwise its dt must equal the navigator's
         and its limits must not exceed them); sensor: SensorParams; params: NavigatorParams; seed
         (optional) replaces the planner's and the sensor's seeds. Raises ValueError for a start or goal

@@ -15,7 +15,7 @@ import sys
 from pathlib import Path
 from typing import List, Optional
 
-PLANNERS = ("pso", "potential-field", "dwa")
+PLANNERS = ("pso", "potential-field", "dwa", "pure-pursuit")
 
 
 def _parser() -> argparse.ArgumentParser:

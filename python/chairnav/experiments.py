@@ -21,7 +21,7 @@ from .scenario import Scenario, load_scenario
 
 __all__ = ["Variant", "run_one", "compare", "demo", "metrics_table", "write_trajectory_csv"]
 
-PLANNERS = ("pso", "potential-field", "dwa")
+PLANNERS = ("pso", "potential-field", "dwa", "pure-pursuit")
 
 #: Metric columns of the tables: (key in run.metrics, header, format).
 COLUMNS = [

@@ -26,6 +26,7 @@ PLANNER_COLORS = {
     "pso": "tab:blue",
     "potential-field": "tab:orange",
     "dwa": "tab:green",
+    "pure-pursuit": "tab:purple",
     "potential-field (no D*)": "tab:red",
 }
 
@@ -33,7 +34,7 @@ PLANNER_COLORS = {
 def _color(label: str, fallback_index: int = 0) -> str:
     if label in PLANNER_COLORS:
         return PLANNER_COLORS[label]
-    cycle = ["tab:purple", "tab:brown", "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
+    cycle = ["tab:brown", "tab:pink", "tab:gray", "tab:olive", "tab:cyan"]
     return cycle[fallback_index % len(cycle)]
 
 

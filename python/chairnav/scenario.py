@@ -21,7 +21,7 @@ and seconds)::
     dt: 0.1                                # control period [s]
     sensor: {...}                          # cn.SensorParams fields
     navigator: {...}                       # cn.NavigatorParams fields
-    planners: {pso: {...}, potential-field: {...}, dwa: {...}}   # fields of each planner's params
+    planners: {pso: {...}, dwa: {...}, pure-pursuit: {...}, ...}   # fields of each planner's params
     use_global_planner: true               # false: drive straight at the goal (pure local planner)
 
 A broken file raises :class:`ScenarioError` (a ``ValueError``) naming the file, the key and what is
@@ -45,7 +45,12 @@ __all__ = ["Scenario", "ScenarioError", "load_scenario", "list_scenarios", "scen
 Point = Tuple[float, float]
 Bounds = Tuple[Tuple[float, float], Tuple[float, float]]
 
-PLANNER_PARAMS = {"pso": "PsoParams", "potential-field": "PotentialFieldParams", "dwa": "DwaParams"}
+PLANNER_PARAMS = {
+    "pso": "PsoParams",
+    "potential-field": "PotentialFieldParams",
+    "dwa": "DwaParams",
+    "pure-pursuit": "PurePursuitParams",
+}
 _TOP_KEYS = {
     "name",
     "description",

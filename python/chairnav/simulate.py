@@ -19,7 +19,12 @@ from . import _core as cn
 __all__ = ["Run", "simulate", "PLANNERS", "planner_params"]
 
 #: Local planner name -> name of its params class in the extension module.
-PLANNERS = {"pso": "PsoParams", "potential-field": "PotentialFieldParams", "dwa": "DwaParams"}
+PLANNERS = {
+    "pso": "PsoParams",
+    "potential-field": "PotentialFieldParams",
+    "dwa": "DwaParams",
+    "pure-pursuit": "PurePursuitParams",
+}
 
 #: Keyword overrides of :func:`simulate` besides the NavigatorParams fields.
 _SPECIAL = {"goal", "start", "dt", "limits", "sensor", "navigator", "planner_params"}
@@ -232,7 +237,8 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
         ``limits``, ``dt``, ``sensor`` (SensorParams fields), ``navigator`` (NavigatorParams
         fields), ``planners`` (per planner name, its params' fields) and ``use_global_planner``.
     planner
-        ``"pso"``, ``"potential-field"`` or ``"dwa"``.
+        ``"pso"``, ``"potential-field"``, ``"dwa"`` or ``"pure-pursuit"`` (Regulated Pure
+        Pursuit, Nav2's controller).
     seed
         Seeds the planner's random stream (PSO) and the sensor noise; same seed, same run.
     **overrides

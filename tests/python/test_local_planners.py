@@ -173,6 +173,7 @@ def test_every_planner_respects_limits_and_the_acceleration_window():
             cn.PotentialFieldParams(limits=limits, speed=0.9), footprint=CHAIR
         ),
         cn.DwaPlanner(cn.DwaParams(limits=limits, v_samples=5, w_samples=7), footprint=CHAIR),
+        cn.PurePursuitPlanner(cn.PurePursuitParams(limits=limits), footprint=CHAIR),
     ]
     for trial in range(60):
         world = random_world(rng, 10, free_radius=0.8)
@@ -322,6 +323,7 @@ def test_params_round_trip_through_dicts_pickle_and_copy():
         cn.PsoParams(seed=5, alpha3=0.2),
         cn.PotentialFieldParams(speed=0.3),
         cn.DwaParams(w_samples=9),
+        cn.PurePursuitParams(lookahead_dist=1.2, use_velocity_scaled_lookahead_dist=True),
     )
     for obj in objects:
         kwargs = {

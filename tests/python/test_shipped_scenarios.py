@@ -51,6 +51,17 @@ def test_paper_fig1_discovers_its_unknown_obstacles(pso_runs):
     assert run.metrics["replans"] >= 1 and len(run.sensed_cells) > 0
 
 
+@pytest.mark.parametrize("name", SCENARIOS)
+def test_pure_pursuit_reaches_the_goal_without_contact(name):
+    # With one parameter set for all (Nav2's defaults scaled to the chair), measured on every
+    # shipped scenario: it reaches each, never touching a true obstacle.
+    scn = cn.load_scenario(name)
+    run = cn.simulate(scn, planner="pure-pursuit", seed=0)
+    assert run.status == "reached", f"{name}: {run.status}"
+    assert run.clearance.min() > 0.0
+    assert run.v.min() >= 0.0 and run.v.max() <= scn.limits.max_linear_velocity + 1e-9
+
+
 def test_u_shape_traps_a_pure_potential_field_but_not_one_following_dstar():
     scn = cn.load_scenario("paper-case2")
     pure = cn.simulate(scn, planner="potential-field", seed=0, use_global_planner=False)

@@ -1,6 +1,9 @@
 """The chairnav command: run, compare, demo and list produce their files and useful errors."""
 
 import csv
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -59,3 +62,11 @@ def test_demo_quick_writes_report(tmp_path, capsys):
     for name in ("paper-fig1", "paper-case1", "paper-case2"):
         assert (out / f"{name}-paths.png").stat().st_size > 0
         assert f"## {name}" in report
+
+
+def test_python_dash_m_runs_the_same_command_line():
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    out = subprocess.run([sys.executable, "-m", "chairnav", "list"], capture_output=True,
+                         text=True, env=env, check=True)
+    assert "paper-fig1" in out.stdout and "apartment" in out.stdout

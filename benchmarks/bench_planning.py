@@ -179,7 +179,7 @@ def main(argv=None) -> int:
     ap.add_argument("--sizes", type=int, nargs="+", default=[100, 500, 1000, 2000])
     ap.add_argument("--density", type=float, default=0.2, help="blocked fraction (default 0.2)")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--repeats", type=int, default=5, help="best-of for one-shot searches")
+    ap.add_argument("--repeats", type=int, default=9, help="best-of for one-shot searches")
     ap.add_argument("--events", type=int, default=40, help="re-plans in the walk")
     ap.add_argument("--every", type=int, default=5, help="steps between reveals")
     ap.add_argument("--reveal", type=int, default=3, help="cells revealed per event")

@@ -8,6 +8,7 @@
 #include <memory>
 #include <new>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "chairnav/dstar_lite.hpp"
@@ -20,15 +21,50 @@ namespace chairnav {
 using detail::Cost;
 using detail::kInfinity;
 
-GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
-  detail::check_free_endpoint(grid, start, "start");
-  detail::check_free_endpoint(grid, goal, "goal");
-  GridPath out;
-  if (start == goal) {
-    out.path = {start};
-    out.cost = 0.0;
-    return out;
+namespace {
+
+// How g is stored. Both encode "unreached" as all zero bits, so that calloc's zeroed pages
+// replace a fill pass, and decode it to a cost above every real one, so that one `cand < g` test
+// also rejects closed vertices (their g is final under the consistent heuristic).
+//
+// StepCounts, tried first: 4 bytes, the numbers of orthogonal and diagonal steps (16 bits each),
+// whose fixed-point cost is exact and computed on reading. Half the bytes of a cost kept the
+// frontier's g in a nearer cache: 6% less time at 1000^2. A path needing more than 65534 steps
+// of one kind cannot be held; the search then says so and runs again with FullCost.
+struct StepCounts {
+  using Word = std::uint32_t;
+  static constexpr std::uint32_t kMaxCount = 0xFFFE;  // 0xFFFF in both halves means unreached
+  static Cost decode(Word w) {
+    const std::uint32_t x = ~w;
+    return static_cast<Cost>(x & 0xFFFFu) * detail::kOrthogonal +
+           static_cast<Cost>(x >> 16) * detail::kDiagonal;
   }
+  static Word start() { return ~Word{0}; }
+  static Word step(Word from, int move) {
+    return ~(~from + (move < 4 ? Word{1} : Word{1} << 16));
+  }
+  // True when a step out of `w` could not be counted.
+  static bool full(Word w) {
+    const std::uint32_t x = ~w;
+    return (x & 0xFFFFu) >= kMaxCount || (x >> 16) >= kMaxCount;
+  }
+};
+
+// FullCost: the 8-byte fixed-point cost itself, XOR kInfinity.
+struct FullCost {
+  using Word = Cost;
+  static Cost decode(Word w) { return w ^ kInfinity; }
+  static Word start() { return 0 ^ kInfinity; }
+  static bool full(Word) { return false; }
+};
+
+struct FreeDeleter {
+  void operator()(void* p) const { std::free(p); }
+};
+
+// The search proper; returns false (and no path) when G ran out of room.
+template <class G>
+bool search(const OccupancyGrid& grid, const Cell& start, const Cell& goal, GridPath& out) {
   detail::PaddedGrid pg(grid);
   const detail::MoveTable& moves = pg.moves();
   const int width = pg.width();
@@ -37,21 +73,16 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
   constexpr std::uint8_t kBlocked = 1;
   constexpr std::uint8_t kClosed = 2;
   std::uint8_t* state = pg.mutable_data();
-  // g holds "infinity" for unreached vertices, so one `cand < g` test also rejects closed ones
-  // (their g is final under the consistent heuristic). It is stored XOR kInfinity: then
-  // "unreached" is all zero bits and calloc's zeroed pages replace an 8-byte fill per cell.
-  struct FreeDeleter {
-    void operator()(Cost* p) const { std::free(p); }
-  };
-  const std::unique_ptr<Cost[], FreeDeleter> g_buf(
-      static_cast<Cost*>(std::calloc(pg.size(), sizeof(Cost))));
+  using Word = typename G::Word;
+  const std::unique_ptr<Word[], FreeDeleter> g_buf(
+      static_cast<Word*>(std::calloc(pg.size(), sizeof(Word))));
   if (!g_buf) throw std::bad_alloc();
-  Cost* const g = g_buf.get();
+  Word* const g = g_buf.get();
   detail::KeyStackQueue open;
 
   const int s = pg.id(start);
   const int t = pg.id(goal);
-  g[s] = 0 ^ kInfinity;
+  g[s] = G::start();
   // Each entry carries its vertex's row, sparing a division per pop.
   open.push(static_cast<std::uint64_t>(detail::octile(start.row, start.col, goal.row, goal.col)), s,
             start.row);
@@ -67,17 +98,22 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
       found = true;
       break;
     }
+    const Word wu = g[u];
+    if (G::full(wu)) return false;
     state[u] |= kClosed;
     ++expanded;
     const int r = top.tag;
     const int c = u - (r + 1) * width - 1;
-    const Cost gu = g[u] ^ kInfinity;
+    const Cost gu = G::decode(wu);
     auto relax = [&](int k, int wr, int wc) __attribute__((always_inline)) {
       const int w = u + moves.offset[k];
       const Cost cand = gu + moves.cost[k];
-      // Also rejects closed vertices: their cost is already optimal (consistent heuristic).
-      if (cand >= (g[w] ^ kInfinity)) return;
-      g[w] = cand ^ kInfinity;
+      if (cand >= G::decode(g[w])) return;
+      if constexpr (std::is_same_v<G, FullCost>) {
+        g[w] = cand ^ kInfinity;
+      } else {
+        g[w] = G::step(wu, k);
+      }
       // w's expansion reads the rows above and below it, often far from anything touched lately.
       __builtin_prefetch(g + w - width);
       __builtin_prefetch(g + w + width);
@@ -99,13 +135,13 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
     if (so && ea && !(state[u + width + 1] & kBlocked)) relax(7, r + 1, c + 1);
   }
   out.expanded = expanded;
-  if (!found) return out;
+  if (!found) return true;
   // Back from the goal along exact equalities g(p) + c(p, v) = g(v): such a p lies on an optimal
   // path (g(p) >= its optimum and g(v) is optimal), so no per-vertex parent is kept.
   for (int v = t;;) {
     out.path.push_back(pg.cell(v));
     if (v == s) break;
-    const Cost gv = g[v] ^ kInfinity;
+    const Cost gv = G::decode(g[v]);
     const bool n = !(state[v - width] & kBlocked);
     const bool so = !(state[v + width] & kBlocked);
     const bool we = !(state[v - 1] & kBlocked);
@@ -115,13 +151,30 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
                            so && we && !(state[v + width - 1] & kBlocked),
                            so && ea && !(state[v + width + 1] & kBlocked)};
     int k = 0;
-    while (k < 8 && !(legal[k] && (g[v + moves.offset[k]] ^ kInfinity) + moves.cost[k] == gv)) ++k;
+    while (k < 8 && !(legal[k] && G::decode(g[v + moves.offset[k]]) + moves.cost[k] == gv)) ++k;
     // Unreachable while the search invariants hold; a bug must not walk off the grid.
     if (k == 8) throw std::logic_error("astar: no predecessor on an optimal path");
     v += moves.offset[k];
   }
   std::reverse(out.path.begin(), out.path.end());
   out.cost = detail::path_length_cells(out.path);
+  return true;
+}
+
+}  // namespace
+
+GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
+  detail::check_free_endpoint(grid, start, "start");
+  detail::check_free_endpoint(grid, goal, "goal");
+  GridPath out;
+  if (start == goal) {
+    out.path = {start};
+    out.cost = 0.0;
+    return out;
+  }
+  if (search<StepCounts>(grid, start, goal, out)) return out;
+  out = GridPath{};
+  search<FullCost>(grid, start, goal, out);
   return out;
 }
 

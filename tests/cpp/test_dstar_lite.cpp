@@ -182,6 +182,22 @@ TEST(AStar, AnyNonzeroByteIsBlocked) {
   EXPECT_NEAR(a.cost, 8 + 2 * kSqrt2, 1e-12);
 }
 
+TEST(AStar, PathsLongerThanItsCompactCountsStillComeOutExact) {
+  // 70000 orthogonal steps overflow A*'s 16-bit step counts (it then searches again with full
+  // costs): the wall along row 1 leaves the way up to row 0 and along it.
+  const int n = 70000;
+  OccupancyGrid g(3, n);
+  for (int c = 1; c < n - 1; ++c) g.set_blocked({1, c});
+  g.set_blocked({1, n - 1});
+  const GridPath a = astar(g, {1, 0}, {0, n - 1});
+  expect_valid_path(g, a.path, {1, 0}, {0, n - 1}, a.cost);
+  EXPECT_NEAR(a.cost, 1 + (n - 1), 1e-9);
+  // Just below the limit the compact search answers (same cost, same rules).
+  const GridPath b = astar(OccupancyGrid(1, 65000), {0, 0}, {0, 64999});
+  EXPECT_NEAR(b.cost, 64999, 1e-9);
+  EXPECT_EQ(b.path.size(), 65000u);
+}
+
 TEST(DStarLite, OpenGridCostIsTheOctileDistance) {
   const OccupancyGrid g(30, 50);
   DStarLite p(g, {2, 3}, {20, 45});

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "chairnav/errors.hpp"
 #include "chairnav/world.hpp"
@@ -17,6 +19,13 @@ void check_shape(int rows, int cols, double resolution, const Vec2& origin) {
   if (rows <= 0 || cols <= 0) {
     throw InvalidArgument("grid shape must be positive, got " + std::to_string(rows) + "x" +
                           std::to_string(cols));
+  }
+  // The searches index a copy with a one-cell border by int, and pack vertex ids into 32 bits.
+  const long long padded = (static_cast<long long>(rows) + 2) * (static_cast<long long>(cols) + 2);
+  if (padded > std::numeric_limits<int>::max()) {
+    throw InvalidArgument("grid shape " + std::to_string(rows) + "x" + std::to_string(cols) +
+                          " is too large: (rows + 2) * (cols + 2) must be at most " +
+                          std::to_string(std::numeric_limits<int>::max()));
   }
   require_positive(resolution, "resolution");
   require_finite(origin.x(), "origin x");

@@ -39,6 +39,15 @@ TEST(Grid, OutOfBoundsCellIsNamed) {
   } catch (const InvalidArgument& e) {
     EXPECT_STREQ(e.what(), "resolution must be positive, got -0.1");
   }
+  // 46340 x 46340 cells fit an int, their padded copy does not: rejected before any allocation.
+  try {
+    OccupancyGrid(46340, 46340);
+    FAIL();
+  } catch (const InvalidArgument& e) {
+    EXPECT_STREQ(e.what(),
+                 "grid shape 46340x46340 is too large: (rows + 2) * (cols + 2) must be at most "
+                 "2147483647");
+  }
 }
 
 TEST(Grid, InflationKernelsByHand) {

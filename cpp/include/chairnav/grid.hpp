@@ -28,7 +28,8 @@ std::string to_string(const Cell& cell);
 /// A rows x cols grid of blocked/free cells, row-major, 1 byte per cell (nonzero = blocked).
 class OccupancyGrid {
  public:
-  /// An all-free grid. `resolution` [m/cell] must be positive; `origin` [m].
+  /// An all-free grid. `resolution` [m/cell] must be positive; `origin` [m]. The planners need
+  /// (rows + 2) * (cols + 2) <= 2^31 - 1 (about 46 000 cells a side); larger shapes throw.
   OccupancyGrid(int rows, int cols, double resolution = 1.0, const Vec2& origin = Vec2::Zero());
   /// A grid over the row-major `blocked` flags (size rows*cols), moved in without a copy.
   OccupancyGrid(int rows, int cols, std::vector<std::uint8_t> blocked, double resolution = 1.0,

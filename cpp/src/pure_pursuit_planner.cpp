@@ -121,7 +121,12 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
     step_.curvature = 2.0 * std::sin(step_.bearing) / step_.carrot_distance;
     const double k = step_.curvature;
 
-    if (p.use_rotate_to_heading && std::abs(step_.bearing) > p.rotate_to_heading_min_angle) {
+    // A way-point behind the chair (|bearing| > pi/2) is turned to on the spot even with
+    // use_rotate_to_heading off: the arc k = 2 sin(a) / L flattens toward a = pi and would drive
+    // the chair away from it, and a chair can neither reverse nor call Nav2's recoveries.
+    const bool behind = std::abs(step_.bearing) > kPi / 2;
+    if ((p.use_rotate_to_heading && std::abs(step_.bearing) > p.rotate_to_heading_min_angle) ||
+        behind) {
       // Nav2's rotateToHeading: on the spot, at most as fast as lets it stop within the
       // remaining angle at the angular acceleration limit (sqrt(2 alpha_max |a|)).
       step_.rotating = true;
@@ -163,7 +168,9 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
       if (w < window_.w_min || w > window_.w_max) {
         w = std::clamp(w, window_.w_min, window_.w_max);
         // (The window need not hold w = 0: after a fast turn it may not.)
-        if (k != 0.0 && w / k >= 0.0) v = std::clamp(w / k, window_.v_min, v);
+        // (w / k > 0, not >= 0: with w clamped to 0 and k < 0, w / k is -0.0, and clamp would
+        // hand back a negative zero and stall the chair for a step.)
+        if (k != 0.0 && w / k > 0.0) v = std::clamp(w / k, window_.v_min, v);
       }
       cmd = {v, w};
     }
@@ -214,9 +221,11 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
                       std::sqrt(2.0 * lim.max_angular_acceleration * std::abs(step_.bearing))});
         // Toward the carrot first; if that swings the footprint into something, away from it.
         for (const double side : {1.0, -1.0}) {
-          const Command turn =
-              window_.clamp({0.0, side * std::copysign(speed, step_.bearing)});
-          if (turn.v <= 0.0 && turn.w == 0.0) continue;
+          const double wanted = side * std::copysign(speed, step_.bearing);
+          const Command turn = window_.clamp({0.0, wanted});
+          // After a fast turn the window may not reach the wanted side at all: the clamped
+          // command would then turn the other way, which the other candidate covers.
+          if (turn.w == 0.0 || (turn.w > 0.0) != (wanted > 0.0)) continue;
           // Checked until it faces the carrot (the next steps re-aim the arc), and at least for
           // a period and the stop after it: a longer check would turn past the carrot into
           // what lies beyond, e.g. the other jamb.

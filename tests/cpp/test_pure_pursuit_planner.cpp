@@ -195,6 +195,49 @@ TEST(PurePursuitPlanner, RotatesOnTheSpotTowardAWaypointFarOffTheHeading) {
   EXPECT_NEAR(c.w, std::sqrt(2.0 * 3.2 * 0.2), 1e-12);
 }
 
+TEST(PurePursuitPlanner, TurnsOnTheSpotToAWaypointBehindEvenWithRotateToHeadingOff) {
+  World empty;
+  PurePursuitParams p = unlimited();
+  p.use_rotate_to_heading = false;
+  PurePursuitPlanner rpp(p);
+  // 100 degrees off (behind the axle): the arc would lead away from it; on the spot instead.
+  Command c = rpp.compute({Pose2(0, 0, 0), {0.0, 0.0}}, at_bearing(3.0, -1.75), empty);
+  EXPECT_EQ(c.v, 0.0);
+  EXPECT_DOUBLE_EQ(c.w, -1.5);
+  EXPECT_TRUE(rpp.last_step().rotating);
+  // 80 degrees off (ahead of the axle): with the rotation off, pure pursuit's tight arc.
+  c = rpp.compute({Pose2(0, 0, 0), {0.0, 0.0}}, at_bearing(3.0, 1.4), empty);
+  EXPECT_FALSE(rpp.last_step().rotating);
+  EXPECT_GT(c.v, 0.0);
+  EXPECT_GT(c.w, 0.0);
+}
+
+TEST(PurePursuitPlanner, AWindowEdgeAtZeroTurnRateNeverGivesANegativeZeroSpeed) {
+  World empty;
+  PurePursuitPlanner rpp;  // alpha_max 3.2 rad/s^2, dt 0.1 s
+  // From w = alpha_max dt the window's w runs over [0, 2 alpha_max dt] (0 exactly): a right-hand
+  // arc (k < 0) is clamped to w = 0, and the speed must stay the window's straight-ahead one,
+  // not w / k = -0.0.
+  const double w0 = 3.2 * 0.1;
+  const Command c = rpp.compute({Pose2(0, 0, 0), {0.05, w0}}, at_bearing(3.0, -0.5), empty);
+  ASSERT_EQ(rpp.window().w_min, 0.0);
+  EXPECT_EQ(c.w, 0.0);
+  EXPECT_FALSE(std::signbit(c.v));
+  EXPECT_DOUBLE_EQ(c.v, 0.15);  // 0.05 m/s + 1 m/s^2 * 0.1 s
+  EXPECT_TRUE(rpp.window().contains(c));
+}
+
+TEST(PurePursuitPlanner, VelocityScaledLookaheadIsClampedToItsMaximum) {
+  World empty;
+  PurePursuitParams p = unlimited();
+  p.use_velocity_scaled_lookahead_dist = true;
+  p.max_lookahead_dist = 1.0;
+  PurePursuitPlanner rpp(p);
+  rpp.compute({Pose2(0, 0, 0), {0.8, 0.0}}, Vec2(5, 0), empty);
+  EXPECT_DOUBLE_EQ(rpp.last_step().lookahead, 1.0);  // not 0.8 m/s * 1.5 s = 1.2 m
+  EXPECT_NEAR(rpp.last_step().carrot.x(), 1.0, 1e-15);
+}
+
 TEST(PurePursuitPlanner, WallAheadBrakesToStopBeforeTheContact) {
   const Footprint chair = Footprint::rectangle();  // front edge 0.85 m ahead of the axle
   auto wall_at = [](double gap) {  // a wall `gap` [m] ahead of the chair's front

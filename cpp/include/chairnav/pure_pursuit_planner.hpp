@@ -76,6 +76,8 @@ struct PurePursuitParams {
   /// so Nav2's allow_reversing has no counterpart) at rotate_to_heading_angular_vel (at most
   /// w_max), slowed as Nav2's rotateToHeading does so that it can stop within the remaining
   /// angle. Nav2's rotation to the goal's heading has no counterpart: a way-point has none.
+  /// Off, the chair still turns on the spot to a way-point behind it (bearing beyond pi/2):
+  /// pure pursuit's arc would drive it away, and it cannot reverse.
   bool use_rotate_to_heading{true};
   double rotate_to_heading_min_angle{0.785};   ///< [rad] (Nav2: 0.785)
   double rotate_to_heading_angular_vel{1.5};  ///< [rad/s] (Nav2: 1.8, above the chair's w_max)
@@ -136,7 +138,8 @@ class PurePursuitPlanner : public LocalPlanner {
   /// command. diagnostics().feasible is false when a contact is predicted on the commanded arc
   /// that the chair cannot brake for within the window (the command is then the window's
   /// closest to the braking one); diagnostics().clearance is the smallest clearance seen at the
-  /// pose and along the checked arc (tracked up to cost_scaling_dist; +inf beyond).
+  /// pose (exact, whatever the distance; +inf when no obstacle is in the gathered region around
+  /// the chair) and along the checked arc (tracked up to cost_scaling_dist).
   Command compute(const PlannerState& state, const Vec2& waypoint, const World& world) override;
   std::string name() const override { return "pure-pursuit"; }
 

@@ -211,6 +211,13 @@ Returns
 -------
 numpy.ndarray, shape (K, 2)
     (x, y) of cell centres [m]; K = 0 for an empty path.
+
+Raises
+------
+ValueError
+    ``path`` is not an (N, 2) integer array, or names a cell outside ``grid``, steps to a cell
+    that is not one of its 8 neighbours, enters a blocked cell after the first, or steps
+    diagonally past a blocked corner; the message names the cell.
 )doc");
 
   m.def(

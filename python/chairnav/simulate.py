@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+import numbers
 import time
 from typing import Any, Dict, List, Mapping, Optional, Tuple
 
@@ -110,15 +111,20 @@ def _coerce(current: Any, value: Any, what: str) -> Any:
 
 def _fill(obj: Any, fields: Mapping[str, Any], what: str) -> Any:
     for key, value in fields.items():
-        if key.startswith("_") or not hasattr(obj, key):
+        # Methods (validate, ...) are attributes too, but not fields.
+        if key.startswith("_") or not hasattr(obj, key) or callable(getattr(obj, key)):
             names = sorted(
                 n for n in dir(obj) if not n.startswith("_") and not callable(getattr(obj, n))
             )
             raise ValueError(f"{what}: unknown field {key!r} (fields: {', '.join(names)})")
+        current = getattr(obj, key)
         try:
-            setattr(obj, key, _coerce(getattr(obj, key), value, f"{what}.{key}"))
-        except TypeError as e:
-            raise ValueError(f"{what}.{key}: {e}") from None
+            setattr(obj, key, _coerce(current, value, f"{what}.{key}"))
+        except TypeError:
+            # pybind11's own message lists every overload's signature: name the field instead.
+            raise ValueError(
+                f"{what}.{key}: expected a {type(current).__name__}, got {value!r}"
+            ) from None
     if hasattr(obj, "validate"):
         obj.validate()
     return obj
@@ -265,11 +271,13 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
             f"{', '.join(sorted(_SPECIAL))})"
         )
     dt_raw = overrides.get("dt", getattr(scn, "dt", 0.1))
-    try:
-        dt = float(dt_raw)
-    except (TypeError, ValueError):
-        raise ValueError(f"dt must be a number [s], got {dt_raw!r}") from None
-    limits = overrides.get("limits", getattr(scn, "limits", None)) or cn.UnicycleLimits()
+    # A string or a bool would convert (float("0.1"), float(True)) but is a mistake, not a period.
+    if isinstance(dt_raw, (bool, np.bool_)) or not isinstance(dt_raw, (numbers.Real, np.floating)):
+        raise ValueError(f"dt must be a number [s], got {dt_raw!r}")
+    dt = float(dt_raw)
+    limits = overrides.get("limits", getattr(scn, "limits", None))
+    if limits is None:
+        limits = cn.UnicycleLimits()
     if isinstance(limits, Mapping):
         limits = _fill(cn.UnicycleLimits(), limits, "limits")
     elif not isinstance(limits, cn.UnicycleLimits):

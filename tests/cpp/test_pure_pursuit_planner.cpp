@@ -398,7 +398,8 @@ TEST(PurePursuitPlanner, BadParametersNameTheField) {
   expect_throws_with([&] { PurePursuitPlanner{p}; }, "safety_margin must be non-negative, got -0.1");
   p = PurePursuitParams{};
   p.limits.max_angular_velocity = 0.0;
-  EXPECT_THROW(PurePursuitPlanner{p}, InvalidArgument);
+  expect_throws_with([&] { PurePursuitPlanner{p}; },
+                     "max_angular_velocity must be positive, got 0");
   World empty;
   PurePursuitPlanner rpp;
   expect_throws_with(

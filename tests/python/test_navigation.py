@@ -282,6 +282,15 @@ def test_goal_override_by_place_name_and_unknown_overrides():
         ({"goal": 5}, r"goal must be a place name or \(x, y\) \[m\], got 5"),
         ({"start": (1.0, 2.0)}, r"start must be a Pose2 or \(x \[m\], y \[m\], theta \[rad\]\)"),
         ({"dt": "fast"}, r"dt must be a number \[s\], got 'fast'"),
+        ({"dt": "0.1"}, r"dt must be a number \[s\], got '0.1'"),
+        ({"dt": True}, r"dt must be a number \[s\], got True"),
+        ({"limits": []}, r"limits must be a UnicycleLimits or a dict of its fields, got \[\]"),
+        ({"limits": 0}, "limits must be a UnicycleLimits or a dict of its fields, got 0"),
+        ({"limits": {"validate": 1}}, "limits: unknown field 'validate'"),
+        (
+            {"limits": {"max_linear_velocity": "fast"}},
+            "limits.max_linear_velocity: expected a float, got 'fast'",
+        ),
     ],
 )
 def test_malformed_overrides_raise_value_errors_naming_them(override, message):

@@ -114,7 +114,7 @@ def table_world():
 def test_closed_loop_finds_an_unknown_table_and_reaches_the_goal_without_contact():
     # (test_navigation's wall_world and u_world, whose D* paths hug a wall's end within a few
     # centimetres of the chair's sweep, end in timeout for pure pursuit: it aims the axle, not
-    # the footprint, and stalls with a front corner at the margin. See the report.)
+    # the footprint, and stalls with a front corner at the margin; the README says so.)
     run = cn.simulate(scenario(table_world()), planner="pure-pursuit", seed=0)
     assert run.status == "reached"
     assert run.metrics["replans"] >= 1 and len(run.sensed_cells) > 0

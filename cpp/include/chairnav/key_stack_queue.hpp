@@ -3,7 +3,8 @@
 /// keys.
 ///
 /// Why this shape: under the octile heuristic a grid A* has very few distinct f values alive at
-/// once, because a push is at the popped f plus 0, 2 - sqrt(2), 2 sqrt(2) - 2, sqrt(2) or 2 cells
+/// once, because a push is at the popped f plus 0, 2 - sqrt(2), 2 sqrt(2) - 2, sqrt(2), 2 or
+/// 2 sqrt(2) cells
 /// (on a 1000^2 grid with 20% blocked: about 65 distinct keys among ~4000 entries; 4300 distinct
 /// keys over 390 000 pushes). A push is then a hash probe and an 8-byte append, a pop an 8-byte
 /// removal; the heap is touched only when a key appears or runs out. Replaying an A* run's queue
@@ -28,7 +29,7 @@ class KeyStackQueue {
     int tag;  ///< caller's data carried along (A*: the vertex's row)
   };
 
-  KeyStackQueue() : slots_(kMinSlots), mask_(kMinSlots - 1) {}
+  KeyStackQueue() : slots_(kMinSlots), mask_(kMinSlots - 1), shift_(64 - kMinSlotsLog2) {}
 
   bool empty() const { return keys_.empty(); }
 
@@ -74,15 +75,17 @@ class KeyStackQueue {
   struct Later {
     bool operator()(const Slot& a, const Slot& b) const { return a.key > b.key; }
   };
-  static constexpr std::size_t kMinSlots = 256;
+  static constexpr int kMinSlotsLog2 = 8;
+  static constexpr std::size_t kMinSlots = std::size_t{1} << kMinSlotsLog2;
 
   static Item pack(int v, int tag) {
     return static_cast<std::uint32_t>(v) |
            static_cast<std::uint64_t>(static_cast<std::uint32_t>(tag)) << 32;
   }
-  // Fibonacci hashing; keys are multiples of large fixed-point steps, so their low bits are poor.
+  // Fibonacci hashing, the product's top log2(slots) bits: keys are multiples of large
+  // fixed-point steps, so their low bits are poor, and the product's best-mixed bits are its top.
   std::size_t home(std::uint64_t key) const {
-    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 40) & mask_;
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_);
   }
 
   [[gnu::noinline]] void add_key(std::size_t h, std::uint64_t key, Item item) {
@@ -124,6 +127,7 @@ class KeyStackQueue {
     std::vector<Slot> old(2 * slots_.size());
     old.swap(slots_);
     mask_ = slots_.size() - 1;
+    --shift_;
     for (const Slot& s : old) {
       if (s.stack < 0) continue;
       std::size_t h = home(s.key);
@@ -149,6 +153,7 @@ class KeyStackQueue {
 
   std::vector<Slot> slots_;  // open-addressing hash: key -> stack (load factor <= 1/2)
   std::size_t mask_;
+  int shift_;  // 64 - log2(slots_.size())
   std::vector<Slot> keys_;                // min-heap of the distinct keys alive
   std::vector<std::vector<Item>> stacks_;  // one per distinct key alive, plus spares
   std::vector<int> spare_;                // stacks_ not in use

@@ -1,7 +1,7 @@
 #pragma once
 /// The local planner interface: every control step, a command (v, w) that drives the chair from
 /// its pose toward the next way-point, seeing only the perceived obstacles. Also the clearance
-/// helper the three planners share.
+/// helper the planners share.
 
 #include <limits>
 #include <memory>
@@ -32,14 +32,16 @@ struct PlannerDiagnostics {
                                ///< obstacle is within the planner's range)
   int iterations{0};           ///< optimiser iterations run
   int evaluations{0};          ///< objective evaluations
-  bool feasible{true};         ///< false when every candidate was predicted to collide (the
-                               ///< returned command is then a stop)
+  /// false when every candidate was predicted to collide: PSO and DWA then return the hardest
+  /// stop the window allows, pure pursuit the window's command closest to its braking one (the
+  /// potential field predicts nothing and always reports true)
+  bool feasible{true};
   double bearing_term{0.0};    ///< PSO option beyond the paper: bearing_weight * |bearing error|
   double velocity_term{0.0};   ///< DWA: weighted velocity score
   int gathered{0};             ///< obstacles gathered near the chair for this step
 };
 
-/// A local motion planner (PSO, potential field, DWA). Implementations hold their own parameters,
+/// A local motion planner (PSO, potential field, DWA, Regulated Pure Pursuit). Implementations hold their own parameters,
 /// including the control period dt [s] and the chair's UnicycleLimits.
 class LocalPlanner {
  public:

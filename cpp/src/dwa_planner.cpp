@@ -26,22 +26,11 @@ void DwaParams::validate() const {
   require_positive(clearance_cap, "clearance_cap");
   detail::require_positive_or_inf(braking_deceleration, "braking_deceleration");
   require_non_negative(safety_margin, "safety_margin");
-  if (clearance_backend != ClearanceBackend::Analytic &&
-      clearance_backend != ClearanceBackend::Fcl) {
-    throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
-                          std::to_string(static_cast<int>(clearance_backend)));
-  }
+  detail::require_valid_backend(clearance_backend);
 }
-
-namespace {
-const DwaParams& validated(const DwaParams& p) {
-  p.validate();
-  return p;
-}
-}  // namespace
 
 DwaPlanner::DwaPlanner(const DwaParams& params, const Footprint& footprint)
-    : params_(validated(params)),
+    : params_(detail::validated(params)),
       unicycle_(params.limits),
       clearance_(footprint, params.clearance_backend) {
   samples_.reserve(static_cast<std::size_t>(params_.v_samples) * params_.w_samples);

@@ -111,6 +111,13 @@ void require_count(int value, const char* name) {
   }
 }
 
+void require_valid_backend(ClearanceBackend backend) {
+  if (backend != ClearanceBackend::Analytic && backend != ClearanceBackend::Fcl) {
+    throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
+                          std::to_string(static_cast<int>(backend)));
+  }
+}
+
 }  // namespace detail
 
 // ---------------------------------------------------------------------------------------------

@@ -23,23 +23,12 @@ void PotentialFieldParams::validate() const {
   require_positive(influence_distance, "influence_distance");
   require_positive(heading_gain, "heading_gain");
   require_non_negative(slow_down_radius, "slow_down_radius");
-  if (clearance_backend != ClearanceBackend::Analytic &&
-      clearance_backend != ClearanceBackend::Fcl) {
-    throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
-                          std::to_string(static_cast<int>(clearance_backend)));
-  }
+  detail::require_valid_backend(clearance_backend);
 }
-
-namespace {
-const PotentialFieldParams& validated(const PotentialFieldParams& p) {
-  p.validate();
-  return p;
-}
-}  // namespace
 
 PotentialFieldPlanner::PotentialFieldPlanner(const PotentialFieldParams& params,
                                              const Footprint& footprint)
-    : params_(validated(params)),
+    : params_(detail::validated(params)),
       unicycle_(params.limits),
       clearance_(footprint, params.clearance_backend) {}
 

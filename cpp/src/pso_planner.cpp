@@ -64,22 +64,11 @@ void PsoParams::validate() const {
   require_non_negative(bearing_weight, "bearing_weight");
   detail::require_positive_or_inf(comfort_max_dv, "comfort_max_dv");
   detail::require_positive_or_inf(comfort_max_dw, "comfort_max_dw");
-  if (clearance_backend != ClearanceBackend::Analytic &&
-      clearance_backend != ClearanceBackend::Fcl) {
-    throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
-                          std::to_string(static_cast<int>(clearance_backend)));
-  }
+  detail::require_valid_backend(clearance_backend);
 }
-
-namespace {
-const PsoParams& validated(const PsoParams& p) {
-  p.validate();
-  return p;
-}
-}  // namespace
 
 PsoPlanner::PsoPlanner(const PsoParams& params, const Footprint& footprint)
-    : params_(validated(params)),
+    : params_(detail::validated(params)),
       unicycle_(params.limits),
       clearance_(footprint, params.clearance_backend),
       swarm_(2, params.swarm_options()) {}

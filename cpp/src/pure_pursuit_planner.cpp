@@ -47,19 +47,10 @@ void PurePursuitParams::validate() const {
   require_positive(rotate_to_heading_angular_vel, "rotate_to_heading_angular_vel");
   require_positive(max_allowed_time_to_collision, "max_allowed_time_to_collision");
   require_non_negative(safety_margin, "safety_margin");
-  if (clearance_backend != ClearanceBackend::Analytic &&
-      clearance_backend != ClearanceBackend::Fcl) {
-    throw InvalidArgument("clearance_backend must be analytic or fcl, got " +
-                          std::to_string(static_cast<int>(clearance_backend)));
-  }
+  detail::require_valid_backend(clearance_backend);
 }
 
 namespace {
-const PurePursuitParams& validated(const PurePursuitParams& p) {
-  p.validate();
-  return p;
-}
-
 // Time [s] to bring (v, w) to a stop at the acceleration limits (0 when they are off).
 double stop_time(const UnicycleLimits& l, double v, double w) {
   return std::max(v / l.max_linear_acceleration, std::abs(w) / l.max_angular_acceleration);
@@ -68,7 +59,7 @@ double stop_time(const UnicycleLimits& l, double v, double w) {
 
 PurePursuitPlanner::PurePursuitPlanner(const PurePursuitParams& params,
                                        const Footprint& footprint)
-    : params_(validated(params)), clearance_(footprint, params.clearance_backend) {}
+    : params_(detail::validated(params)), clearance_(footprint, params.clearance_backend) {}
 
 Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypoint,
                                     const World& world) {

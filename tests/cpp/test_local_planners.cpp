@@ -16,6 +16,7 @@
 #include "chairnav/local_planner.hpp"
 #include "chairnav/potential_field_planner.hpp"
 #include "chairnav/pso_planner.hpp"
+#include "chairnav/pure_pursuit_planner.hpp"
 
 #include "test_support.hpp"
 
@@ -892,4 +893,22 @@ TEST(DwaPlanner, TurnsAwayInsteadOfStallingWhenAlignedBehindAnObstacleEnd) {
   const Command c = dwa.compute({stuck, {0.0, 0.0}}, Vec2(-6.0, 6.0), w);
   EXPECT_TRUE(dwa.diagnostics().feasible);
   EXPECT_GT(c.w, 0.0);  // turns left, away from the arm, toward free way
+}
+
+TEST(LocalPlanners, EveryPlannerRejectsAClearanceBackendOutsideTheEnum) {
+  // An integer cast to the enum (as a binding or a file could make) is named, not dispatched on.
+  const auto bad = static_cast<ClearanceBackend>(7);
+  const std::string message = "clearance_backend must be analytic or fcl, got 7";
+  PsoParams pso;
+  pso.clearance_backend = bad;
+  expect_throws_with([&] { PsoPlanner{pso}; }, message);
+  DwaParams dwa;
+  dwa.clearance_backend = bad;
+  expect_throws_with([&] { DwaPlanner{dwa}; }, message);
+  PotentialFieldParams field;
+  field.clearance_backend = bad;
+  expect_throws_with([&] { PotentialFieldPlanner{field}; }, message);
+  PurePursuitParams rpp;
+  rpp.clearance_backend = bad;
+  expect_throws_with([&] { PurePursuitPlanner{rpp}; }, message);
 }

@@ -188,6 +188,16 @@ double effective_margin(double margin, double current_clearance);
 void require_positive_or_inf(double value, const char* name);
 /// Throws InvalidArgument("<name> must be positive, got <value>") unless value > 0.
 void require_count(int value, const char* name);
+/// Throws InvalidArgument unless `backend` is one of ClearanceBackend's values (a cast from an
+/// integer, e.g. through the bindings, can make any other).
+void require_valid_backend(ClearanceBackend backend);
+/// `params` once params.validate() has passed: lets a planner's constructor check its parameters
+/// in its initialiser list, before any member is built from them.
+template <class Params>
+const Params& validated(const Params& params) {
+  params.validate();
+  return params;
+}
 }  // namespace detail
 
 }  // namespace chairnav

@@ -174,7 +174,9 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
   // t_c / lambda. Braking keeps the curve: progress (in seconds of the full command) decelerates
   // at beta = min(a_max / v, alpha_max / |w|). The chair stops before the contact when
   // lambda dt + lambda^2 / (2 beta) <= t_c: the largest such lambda is
-  // beta (sqrt(dt^2 + 2 t_c / beta) - dt) (t_c / dt when the accelerations are unlimited).
+  // beta (sqrt(dt^2 + 2 t_c / beta) - dt), computed as 2 t_c / (dt + sqrt(dt^2 + 2 t_c / beta)),
+  // which does not cancel when beta is large and is t_c / dt when the accelerations are
+  // unlimited (beta = inf).
   diagnostics_.clearance = start_clearance;
   if (p.use_collision_detection && (cmd.v > 0.0 || cmd.w != 0.0)) {
     const double margin = detail::effective_margin(p.safety_margin, start_clearance);
@@ -190,10 +192,8 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
                                    cmd.w != 0.0 ? lim.max_angular_acceleration / std::abs(cmd.w)
                                                 : kInf);
       const double t_c = std::max(arc.time, 0.0);
-      double lambda = std::isfinite(beta)
-                          ? beta * (std::sqrt(p.dt * p.dt + 2.0 * t_c / beta) - p.dt)
-                          : t_c / p.dt;
-      lambda = std::clamp(lambda, 0.0, 1.0);
+      const double lambda =
+          std::clamp(2.0 * t_c / (p.dt + std::sqrt(p.dt * p.dt + 2.0 * t_c / beta)), 0.0, 1.0);
       step_.braking_scale = lambda;
       const Command braked{lambda * cmd.v, lambda * cmd.w};
       // Outside the window the chair cannot slow down enough this period: it brakes as hard as

@@ -266,6 +266,16 @@ TEST(PurePursuitPlanner, WallAheadBrakesToStopBeforeTheContact) {
   EXPECT_NEAR(c.v, 0.7, 1e-12);
   EXPECT_EQ(c.w, 0.0);
 
+  // Unlimited accelerations: the chair can stop at once, so it may cover up to the contact in
+  // one period: lambda = t_c / dt. 0.09 m ahead, 0.04 m to the margin: t_c = 0.05 s, lambda 1/2.
+  PurePursuitParams instant = unlimited();
+  instant.use_cost_regulated_linear_velocity_scaling = false;
+  PurePursuitPlanner rigid(instant, chair);
+  c = rigid.compute({Pose2(0, 0, 0), {0.8, 0.0}}, Vec2(5, 0), wall_at(0.09));
+  EXPECT_NEAR(rigid.last_step().braking_scale, 0.5, 0.02);  // the check finds t_c to ~1 mm
+  EXPECT_NEAR(c.v, 0.8 * rigid.last_step().braking_scale, 1e-12);
+  EXPECT_TRUE(rigid.diagnostics().feasible);
+
   // Closed loop (all heuristics on) against a wall across the way to the way-point: the chair
   // stops short of it.
   rpp = PurePursuitPlanner(PurePursuitParams{}, chair);

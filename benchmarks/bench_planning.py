@@ -8,7 +8,9 @@ blocked, start and goal in opposite corners, a path guaranteed. It prints
 * D* Lite's first plan (construction + plan): time, expansions, and its time over A*'s;
 * ``scipy.sparse.csgraph.dijkstra`` from the start on the same 8-connected graph (graph
   construction excluded; the faster of a symmetric directed CSR and ``directed=False``), and how
-  many times faster our A* is;
+  many times faster our A* is. The target is measured against the call that can give a path, with
+  ``return_predecessors=True``, as A* gives one; the distances-only call (about 5 % faster, and no
+  path) is printed beside it;
 * a walk along the path: every ``--every`` steps the chair reveals ``--reveal`` new blocked cells
   among the next cells of its path; D* Lite re-plans (``update_cells`` + ``move_start`` +
   ``plan``) and A* plans from scratch on the same grid. Median and worst times, and A*'s time over
@@ -115,14 +117,24 @@ def bench_size(n: int, args) -> dict:
 
         one_way, both_ways = scipy_graphs(blocked)
         source = start[0] * n + start[1]
-        t_sym, dist = best_time(
-            lambda: csgraph.dijkstra(both_ways, directed=True, indices=source), args.repeats
-        )
-        t_undirected, _ = best_time(
-            lambda: csgraph.dijkstra(one_way, directed=False, indices=source), args.repeats
-        )
-        assert abs(dist[goal[0] * n + goal[1]] - cost_a) < 1e-6
-        out["scipy_s"] = min(t_sym, t_undirected)
+        def scipy_best(predecessors: bool):
+            times = []
+            for graph, directed in ((both_ways, True), (one_way, False)):
+                t, result = best_time(
+                    lambda: csgraph.dijkstra(
+                        graph, directed=directed, indices=source,
+                        return_predecessors=predecessors,
+                    ),
+                    args.repeats,
+                )
+                dist = result[0] if predecessors else result
+                assert abs(dist[goal[0] * n + goal[1]] - cost_a) < 1e-6
+                times.append(t)
+            return min(times)
+
+        # A user who wants the path (as A* returns it) must ask for the predecessors.
+        out["scipy_s"] = scipy_best(predecessors=True)
+        out["scipy_dist_s"] = scipy_best(predecessors=False)
 
     # The walk: reveal cells ahead on the path, re-plan incrementally vs A* from scratch.
     rng = np.random.default_rng(seed + 1)
@@ -208,6 +220,11 @@ def main(argv=None) -> int:
             print(
                 f"  scipy dijkstra    {r['scipy_s'] * ms:9.2f} ms"
                 f"   -> A* is {r['scipy_s'] / r['astar_s']:.1f} x faster"
+                "  (with predecessors, for a path)"
+            )
+            print(
+                f"    distances only  {r['scipy_dist_s'] * ms:9.2f} ms"
+                f"   -> A* is {r['scipy_dist_s'] / r['astar_s']:.1f} x faster  (no path)"
             )
         print(
             f"  walk, {r['events']} re-plans: D* Lite median {r['replan_median_s'] * ms:.3f} ms"
@@ -234,7 +251,7 @@ def main(argv=None) -> int:
         r = by_n[1000]
         if "scipy_s" in r:
             x = r["scipy_s"] / r["astar_s"]
-            verdict("1000^2: A* vs scipy", x, "x faster", ">= 10", x >= 10)
+            verdict("1000^2: A* vs scipy (path)", x, "x faster", ">= 10", x >= 10)
         x = r["dstar_s"] / r["astar_s"]
         verdict("1000^2: D* 1st plan / A*", x, "x", "<= 2", x <= 2)
         x = r["replan_speedup_median"]

@@ -563,50 +563,81 @@ TEST(DStarLite, MemoryIsSixteenBytesPerCellPlusTheQueue) {
 
 // The queue on its own against an ordered multiset, with what the search rarely does: pushes
 // below the minimum (into the current k1 class and below it), many equal keys, compaction.
+namespace {
+
+// Random pushes (k1 mostly at or above the last key taken out, as k1 = g + h, k2 = g behave),
+// pops and compactions against a multiset. `max_span` bounds the k1 spread, so the number of
+// distinct k1 classes alive; `pushes_in_16` is how many of 16 operations push, and one in
+// 16 * `compact_every` compacts the queue (dropping a third of it), the others pop.
+void check_queue_against_reference(std::mt19937_64& rng, std::int64_t max_span, int ops,
+                                   unsigned pushes_in_16, unsigned compact_every, int round) {
+  detail::DStarQueue q;
+  using Key = std::tuple<std::int64_t, std::int64_t, int>;  // k1, k2, v
+  std::multiset<Key> ref;
+  const std::int64_t span = 1 + static_cast<std::int64_t>(rng() % max_span);
+  std::int64_t floor = 0;
+  int next_v = 0;
+  std::size_t most_classes = 0;
+  for (int op = 0; op < ops; ++op) {
+    const unsigned what = static_cast<unsigned>(rng() % 16);
+    if (what < pushes_in_16 || ref.empty()) {
+      const bool below = rng() % 10 == 0;
+      const std::int64_t base = below ? floor / 2 : floor;
+      const std::int64_t k1 = base + static_cast<std::int64_t>(rng() % span);
+      const std::int64_t k2 =
+          std::min<std::int64_t>(k1, static_cast<std::int64_t>(rng() % (span + 2)));
+      q.push({k1, k2}, next_v, -next_v);
+      ref.insert({k1, k2, next_v});
+      ++next_v;
+    } else if (what < 15 || rng() % compact_every != 0) {
+      const detail::DStarQueue::Item& top = q.top();
+      const Key& lo = *ref.begin();
+      ASSERT_EQ(q.top_k1(), std::get<0>(lo)) << "round " << round << " op " << op;
+      ASSERT_EQ(top.k2, std::get<1>(lo)) << "round " << round << " op " << op;
+      ASSERT_EQ(top.tag, -top.v);
+      // Equal keys may come out in any order: remove the very entry returned.
+      const auto it = ref.find({q.top_k1(), top.k2, top.v});
+      ASSERT_NE(it, ref.end());
+      floor = q.top_k1();
+      ref.erase(it);
+      q.pop();
+    } else {
+      const int parity = static_cast<int>(rng() % 3);
+      q.compact(
+          [&](std::int64_t, const detail::DStarQueue::Item& e) { return e.v % 3 != parity; });
+      for (auto it = ref.begin(); it != ref.end();) {
+        it = std::get<2>(*it) % 3 == parity ? ref.erase(it) : std::next(it);
+      }
+    }
+    ASSERT_EQ(q.size(), ref.size());
+    ASSERT_EQ(q.empty(), ref.empty());
+    if (op % 64 == 0) {
+      std::set<std::int64_t> classes;
+      for (const Key& k : ref) classes.insert(std::get<0>(k));
+      most_classes = std::max(most_classes, classes.size());
+    }
+  }
+  // The wide runs must really hold hundreds of classes at once, so that the class table (256
+  // slots, at most half full) grows at least twice.
+  if (max_span > 1000 && span > 1000) {
+    EXPECT_GT(most_classes, 300u) << "round " << round;
+  }
+}
+
+}  // namespace
+
 TEST(DStarQueue, TakesKeysOutInExactOrderWhateverThePushes) {
   std::mt19937_64 rng(11);
   const int rounds = std::max(1, env_int("CHAIRNAV_DSTAR_CASES", 400) / 4);
+  // Few distinct values: classes and ties are common.
+  for (int round = 0; round < rounds; ++round) check_queue_against_reference(rng, 12, 400, 8, 1, round);
+}
+
+TEST(DStarQueue, StaysExactWithHundredsOfKeyClassesAlive) {
+  std::mt19937_64 rng(12);
+  const int rounds = std::max(1, env_int("CHAIRNAV_DSTAR_CASES", 400) / 40);
+  // Push-heavy over wide spans: hundreds of distinct k1 alive, the class table regrowing.
   for (int round = 0; round < rounds; ++round) {
-    detail::DStarQueue q;
-    using Key = std::tuple<std::int64_t, std::int64_t, int>;  // k1, k2, v
-    std::multiset<Key> ref;
-    // Few distinct values: classes and ties are common. Steps mimic k1 = g + h, k2 = g.
-    const std::int64_t span = 1 + static_cast<std::int64_t>(rng() % 12);
-    std::int64_t floor = 0;  // pushes are mostly at or above the last key taken out
-    int next_v = 0;
-    for (int op = 0; op < 400; ++op) {
-      const unsigned what = static_cast<unsigned>(rng() % 16);
-      if (what < 8 || ref.empty()) {
-        const bool below = rng() % 10 == 0;
-        const std::int64_t base = below ? floor / 2 : floor;
-        const std::int64_t k1 = base + static_cast<std::int64_t>(rng() % span);
-        const std::int64_t k2 =
-            std::min<std::int64_t>(k1, static_cast<std::int64_t>(rng() % (span + 2)));
-        q.push({k1, k2}, next_v, -next_v);
-        ref.insert({k1, k2, next_v});
-        ++next_v;
-      } else if (what < 15) {
-        const detail::DStarQueue::Item& top = q.top();
-        const Key& lo = *ref.begin();
-        ASSERT_EQ(q.top_k1(), std::get<0>(lo)) << "round " << round << " op " << op;
-        ASSERT_EQ(top.k2, std::get<1>(lo)) << "round " << round << " op " << op;
-        ASSERT_EQ(top.tag, -top.v);
-        // Equal keys may come out in any order: remove the very entry returned.
-        const auto it = ref.find({q.top_k1(), top.k2, top.v});
-        ASSERT_NE(it, ref.end());
-        floor = q.top_k1();
-        ref.erase(it);
-        q.pop();
-      } else {
-        const int parity = static_cast<int>(rng() % 3);
-        q.compact(
-            [&](std::int64_t, const detail::DStarQueue::Item& e) { return e.v % 3 != parity; });
-        for (auto it = ref.begin(); it != ref.end();) {
-          it = std::get<2>(*it) % 3 == parity ? ref.erase(it) : std::next(it);
-        }
-      }
-      ASSERT_EQ(q.size(), ref.size());
-      ASSERT_EQ(q.empty(), ref.empty());
-    }
+    check_queue_against_reference(rng, 20000, 8000, 12, 20, round);
   }
 }

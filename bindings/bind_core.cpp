@@ -1,6 +1,7 @@
 // Bindings for geometry, footprint, world, occupancy grid and kinematics.
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <sstream>
 
 #include "bindings.hpp"
@@ -16,20 +17,36 @@ using namespace chairnav;
 
 namespace chairnav_py {
 
+namespace {
+// repr() for a message, cut to 60 characters: an array's repr can run to pages.
+std::string short_repr(const py::handle& obj) {
+  std::string r = py::repr(obj).cast<std::string>();
+  if (r.size() > 60) r = r.substr(0, 57) + "...";
+  return r;
+}
+}  // namespace
+
 std::vector<std::uint8_t> occupancy_bytes(const py::handle& obj, int& rows, int& cols,
                                           const char* what) {
   py::array arr = py::array::ensure(obj);
   if (!arr) throw InvalidArgument(std::string(what) + " must be a 2-D array");
+  if (arr.ndim() == 0) {
+    throw InvalidArgument(std::string(what) + " must be a 2-D (rows, cols) array, got " +
+                          short_repr(obj));
+  }
   if (arr.ndim() != 2) {
     throw InvalidArgument(std::string(what) + " must be a 2-D (rows, cols) array, got " +
                           std::to_string(arr.ndim()) + "-D");
   }
+  if (arr.shape(0) == 0 || arr.shape(1) == 0) {
+    throw InvalidArgument(std::string(what) + " must not be empty, got shape (" +
+                          std::to_string(arr.shape(0)) + ", " + std::to_string(arr.shape(1)) +
+                          ")");
+  }
+  // Checked in full width before anything is narrowed to int or copied.
+  check_grid_shape(arr.shape(0), arr.shape(1));
   rows = static_cast<int>(arr.shape(0));
   cols = static_cast<int>(arr.shape(1));
-  if (rows == 0 || cols == 0) {
-    throw InvalidArgument(std::string(what) + " must not be empty, got shape (" +
-                          std::to_string(rows) + ", " + std::to_string(cols) + ")");
-  }
   const char kind = arr.dtype().kind();
   if (kind == 'f') {
     py::module_ np = py::module_::import("numpy");
@@ -59,30 +76,55 @@ std::vector<Cell> cells_from(const py::handle& obj, const char* what) {
   std::vector<Cell> cells;
   py::array arr = py::array::ensure(obj);
   if (arr && arr.size() == 0) return cells;
-  if (!arr || arr.dtype().kind() == 'f' || arr.dtype().kind() == 'O' ||
-      (arr.ndim() == 1 && arr.shape(0) == 2) || arr.ndim() != 2 || arr.shape(1) != 2) {
+  const char kind = arr ? arr.dtype().kind() : 'O';
+  if (kind == 'f' || kind == 'O' || (arr.ndim() == 1 && arr.shape(0) == 2) || arr.ndim() != 2 ||
+      arr.shape(1) != 2) {
     // Fall back to a sequence of pairs (e.g. a list of tuples), each checked individually.
-    if (arr && arr.ndim() == 2 && arr.shape(1) == 2 && arr.dtype().kind() == 'f') {
+    if (arr && arr.ndim() == 2 && arr.shape(1) == 2 && kind == 'f') {
       throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got floats");
     }
     if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
       throw InvalidArgument(std::string(what) + " must be an (N, 2) array of (row, col)");
     }
-    for (auto item : py::reinterpret_borrow<py::sequence>(obj)) {
+    const auto seq = py::reinterpret_borrow<py::sequence>(obj);
+    for (auto item : seq) {
       try {
         cells.push_back(item.cast<Cell>());
-      } catch (const py::cast_error&) {
-        throw InvalidArgument(std::string(what) + " must be (row, col) integer pairs, got " +
-                              py::repr(item).cast<std::string>());
+      } catch (const py::builtin_exception&) {  // the cell caster's ValueError, or a cast_error
+        std::string message = std::string(what) + " must be (row, col) integer pairs, got " +
+                              py::repr(item).cast<std::string>();
+        if (seq.size() == 2 && PyIndex_Check(item.ptr())) {
+          message += " (a single cell goes in a list: [" + short_repr(obj) + "])";
+        }
+        throw InvalidArgument(message);
       }
     }
     return cells;
   }
+  if (kind == 'b') {
+    throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got bools");
+  }
+  if (kind != 'i' && kind != 'u') {
+    throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got dtype " +
+                          py::str(arr.dtype()).cast<std::string>());
+  }
+  // Unsigned 64-bit values above 2^63 would wrap in a signed copy: bound them first.
+  if (kind == 'u' && arr.itemsize() == 8 &&
+      py::module_::import("numpy").attr("any")(arr.attr("__gt__")(
+          py::int_(std::numeric_limits<int>::max()))).cast<bool>()) {
+    throw InvalidArgument(std::string(what) + ": a cell index must fit in 32 bits (|index| < 2^31)");
+  }
   py::array_t<long long, py::array::c_style | py::array::forcecast> a = py::array::ensure(arr);
   const auto* p = a.data();
-  cells.reserve(a.shape(0));
+  cells.reserve(static_cast<std::size_t>(a.shape(0)));
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
-    cells.push_back({static_cast<int>(p[2 * i]), static_cast<int>(p[2 * i + 1])});
+    const long long r = p[2 * i], c = p[2 * i + 1];
+    constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
+    if (r < lo || r > hi || c < lo || c > hi) {
+      throw InvalidArgument(std::string(what) + ": a cell index must fit in 32 bits (|index| < " +
+                            "2^31), got (" + std::to_string(r) + ", " + std::to_string(c) + ")");
+    }
+    cells.push_back({static_cast<int>(r), static_cast<int>(c)});
   }
   return cells;
 }

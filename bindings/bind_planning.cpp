@@ -1,4 +1,6 @@
 // Bindings for the global planner: D* Lite, A* and way-points.
+#include <memory>
+#include <mutex>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,7 +38,50 @@ GridPath astar_nogil(const OccupancyGrid& grid, const Cell& start, const Cell& g
   return astar(grid, start, goal);
 }
 
-void update_cells(DStarLite& p, const py::object& cells_obj, const py::object& blocked) {
+// The Python DStarLite: a planner and the lock that serialises the calls on it. plan() and
+// update_cells() run without the GIL, so without the lock two Python threads could change one
+// planner at once, which corrupts memory rather than just giving a wrong answer.
+struct LockedPlanner {
+  LockedPlanner(OccupancyGrid grid, const Cell& start, const Cell& goal)
+      : planner(std::move(grid), start, goal) {}
+  LockedPlanner(const LockedPlanner& other) : planner(copy_of(other)) {}
+
+  // f(planner) under the lock, without the GIL (while waiting for the lock too, so a thread
+  // waiting on a long plan() does not stall every other Python thread). f must not touch
+  // Python objects.
+  template <class F>
+  auto run(F&& f) const {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(mutex);
+    return f(static_cast<const DStarLite&>(planner));
+  }
+  template <class F>
+  auto run_mut(F&& f) {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(mutex);
+    return f(planner);
+  }
+
+  DStarLite planner;
+  mutable std::mutex mutex;
+
+ private:
+  static DStarLite copy_of(const LockedPlanner& other) {
+    py::gil_scoped_release release;
+    std::lock_guard<std::mutex> lock(other.mutex);
+    return other.planner;
+  }
+};
+
+// A read-only property of the planner, taken under its lock.
+template <class R>
+auto locked_getter(R (DStarLite::*getter)() const) {
+  return [getter](const LockedPlanner& p) {
+    return p.run([getter](const DStarLite& d) { return std::decay_t<R>((d.*getter)()); });
+  };
+}
+
+void update_cells(LockedPlanner& lp, const py::object& cells_obj, const py::object& blocked) {
   const std::vector<Cell> cells = cells_from(cells_obj, "cells");
   py::array flags = py::array::ensure(blocked);
   if (!flags) throw InvalidArgument("blocked must be a bool or one bool per cell");
@@ -47,8 +92,7 @@ void update_cells(DStarLite& p, const py::object& cells_obj, const py::object& b
   }
   if (flags.ndim() == 0) {
     const bool value = PyObject_IsTrue(blocked.ptr()) == 1;
-    py::gil_scoped_release release;
-    p.update_cells(cells, value);
+    lp.run_mut([&](DStarLite& p) { p.update_cells(cells, value); });
     return;
   }
   if (flags.ndim() != 1) {
@@ -58,14 +102,13 @@ void update_cells(DStarLite& p, const py::object& cells_obj, const py::object& b
   py::array_t<bool, py::array::c_style | py::array::forcecast> nz =
       py::array::ensure(flags.attr("__ne__")(0));
   std::vector<bool> values(nz.data(), nz.data() + nz.size());
-  py::gil_scoped_release release;
-  p.update_cells(cells, values);
+  lp.run_mut([&](DStarLite& p) { p.update_cells(cells, values); });
 }
 
 }  // namespace
 
 void bind_planning(py::module_& m) {
-  py::class_<DStarLite>(m, "DStarLite", R"doc(
+  py::class_<LockedPlanner>(m, "DStarLite", R"doc(
 Incremental grid planner: D* Lite (Koenig & Likhachev 2002, optimised version of Fig. 4).
 
 8-connected moves costing 1 and sqrt(2) cells, no corner cutting (a diagonal needs both cells beside
@@ -78,28 +121,25 @@ blocked : OccupancyGrid or array_like, shape (rows, cols)
     The configuration-space grid; for an array, nonzero means blocked.
 start, goal : tuple[int, int]
     (row, col) cells; outside the grid or blocked raises ValueError naming the cell.
+
+Calls on one planner from several threads are serialised (each waits for the one running, without
+holding the GIL); different planners run in parallel.
 )doc")
-      .def(py::init<OccupancyGrid, const Cell&, const Cell&>(), py::arg("blocked"),
-           py::arg("start"), py::arg("goal"))
+      .def(py::init([](OccupancyGrid grid, const Cell& start, const Cell& goal) {
+             return std::make_unique<LockedPlanner>(std::move(grid), start, goal);
+           }),
+           py::arg("blocked"), py::arg("start"), py::arg("goal"))
       .def(py::init([](const py::object& blocked, const Cell& start, const Cell& goal) {
-             return DStarLite(grid_from_array(blocked), start, goal);
+             return std::make_unique<LockedPlanner>(grid_from_array(blocked), start, goal);
            }),
            py::arg("blocked"), py::arg("start"), py::arg("goal"))
       .def(
-          "plan",
-          [](DStarLite& p) {
-            std::vector<Cell> path;
-            {
-              py::gil_scoped_release release;
-              path = p.plan();
-            }
-            return path;
-          },
+          "plan", [](LockedPlanner& p) { return p.run_mut([](DStarLite& d) { return d.plan(); }); },
           R"doc(
 The optimal path, start..goal inclusive, as (row, col) tuples; ``[]`` when the goal is unreachable
 (or the start or goal cell is blocked). Releases the GIL while searching.
 )doc")
-      .def_property_readonly("path_cost", &DStarLite::path_cost,
+      .def_property_readonly("path_cost", locked_getter(&DStarLite::path_cost),
                              "Cost of the last plan [cells] (1 per straight, sqrt(2) per diagonal "
                              "step); ``math.inf`` when there is no path or before the first plan.")
       .def("update_cells", &update_cells, py::arg("cells"), py::arg("blocked") = true,
@@ -114,31 +154,42 @@ blocked : bool or array_like of bool, shape (N,)
     One flag for all cells, or one per cell. Blocking the start or the goal is allowed: ``plan()``
     then returns ``[]`` until it is freed.
 )doc")
-      .def("move_start", &DStarLite::move_start, py::arg("start"),
+      .def(
+          "move_start",
+          [](LockedPlanner& p, const Cell& start) {
+            p.run_mut([&](DStarLite& d) { d.move_start(start); });
+          },
+          py::arg("start"),
            "The chair moved to ``start`` (row, col); the next ``plan()`` reuses the search. Out of "
            "bounds raises ValueError; a blocked cell is accepted (no path).")
-      .def_property_readonly("start", &DStarLite::start, "Current start cell (row, col).")
-      .def_property_readonly("goal", &DStarLite::goal, "Goal cell (row, col).")
+      .def_property_readonly("start", locked_getter(&DStarLite::start), "Current start cell (row, col).")
+      .def_property_readonly("goal", locked_getter(&DStarLite::goal), "Goal cell (row, col).")
       .def_property_readonly(
-          "grid", [](const DStarLite& p) { return p.grid(); },
+          "grid", locked_getter(&DStarLite::grid),
           "A copy of the grid with every update applied.")
-      .def_property_readonly("expanded", &DStarLite::expanded,
+      .def_property_readonly("expanded", locked_getter(&DStarLite::expanded),
                              "Nodes expanded by the last ``plan()``.")
-      .def_property_readonly("total_expanded", &DStarLite::total_expanded,
+      .def_property_readonly("total_expanded", locked_getter(&DStarLite::total_expanded),
                              "Nodes expanded since construction.")
-      .def_property_readonly("plans", &DStarLite::plans, "Number of ``plan()`` calls so far.")
-      .def_property_readonly("queue_size", &DStarLite::queue_size,
-                             "Vertices in the priority queue now.")
-      .def_property_readonly("memory_bytes", &DStarLite::memory_bytes,
-                             "Bytes of search state: g and rhs (16 per cell) and the queue's "
-                             "entries (24 each).")
-      .def("__copy__", [](const DStarLite& p) { return DStarLite(p); })
-      .def("__deepcopy__", [](const DStarLite& p, const py::dict&) { return DStarLite(p); },
-           py::arg("memo"))
-      .def("__repr__", [](const DStarLite& p) {
-        return "DStarLite(" + std::to_string(p.grid().rows()) + "x" +
-               std::to_string(p.grid().cols()) + ", start=" + to_string(p.start()) +
-               ", goal=" + to_string(p.goal()) + ")";
+      .def_property_readonly("plans", locked_getter(&DStarLite::plans), "Number of ``plan()`` calls so far.")
+      .def_property_readonly("queue_size", locked_getter(&DStarLite::queue_size),
+                             "Entries in the priority queue now (outdated ones, which the "
+                             "queue skips lazily, included).")
+      .def_property_readonly("memory_bytes", locked_getter(&DStarLite::memory_bytes),
+                             "Bytes of search state: g and rhs (16 per cell), the queue (16 per "
+                             "entry, with its index) and an update buffer; the grid and its "
+                             "padded copy (about 2 bytes per cell) are not counted.")
+      .def("__copy__", [](const LockedPlanner& p) { return std::make_unique<LockedPlanner>(p); })
+      .def(
+          "__deepcopy__",
+          [](const LockedPlanner& p, const py::dict&) { return std::make_unique<LockedPlanner>(p); },
+          py::arg("memo"))
+      .def("__repr__", [](const LockedPlanner& lp) {
+        return lp.run([](const DStarLite& p) {
+          return "DStarLite(" + std::to_string(p.grid().rows()) + "x" +
+                 std::to_string(p.grid().cols()) + ", start=" + to_string(p.start()) +
+                 ", goal=" + to_string(p.goal()) + ")";
+        });
       });
 
   const char* astar_doc = R"doc(

@@ -7,6 +7,10 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cstring>
+#include <limits>
+#include <string>
+
 #include "chairnav/geometry.hpp"
 #include "chairnav/grid.hpp"
 
@@ -35,32 +39,47 @@ chairnav::Aabb2 bounds_from(const pybind11::handle& obj);
 
 namespace pybind11::detail {
 
-/// chairnav::Cell <-> a 2-tuple (row, col) of Python ints.
+/// chairnav::Cell <-> a 2-tuple (row, col) of Python ints. Anything else passed as a cell raises
+/// ValueError naming it rather than failing the overload: no binding overloads a cell argument, so
+/// pybind11's "incompatible function arguments" would only hide what was wrong.
 template <>
 struct type_caster<chairnav::Cell> {
   PYBIND11_TYPE_CASTER(chairnav::Cell, const_name("tuple[int, int]"));
 
   bool load(handle src, bool) {
-    if (!src || PyUnicode_Check(src.ptr()) || !PySequence_Check(src.ptr())) return false;
+    if (!src) return false;
+    const bool pair = !PyUnicode_Check(src.ptr()) && !PyBytes_Check(src.ptr()) &&
+                      PySequence_Check(src.ptr()) && PySequence_Size(src.ptr()) == 2;
+    if (!pair) {
+      PyErr_Clear();  // PySequence_Size on a non-sized object
+      fail(src, "a cell must be a (row, col) pair of integers");
+    }
     auto seq = reinterpret_borrow<sequence>(src);
-    if (seq.size() != 2) return false;
     for (int k = 0; k < 2; ++k) {
       object item = seq[k];
-      // Accept Python and numpy integers, reject floats and bools' look-alikes silently failing.
-      if (PyFloat_Check(item.ptr())) return false;
+      // Python and numpy integers; floats and bools are mistakes, not indices.
+      if (PyFloat_Check(item.ptr()) || PyBool_Check(item.ptr()) ||
+          std::strncmp(Py_TYPE(item.ptr())->tp_name, "numpy.bool", 10) == 0) {
+        fail(src, "a cell must be a (row, col) pair of integers");
+      }
       object idx = reinterpret_steal<object>(PyNumber_Index(item.ptr()));
       if (!idx) {
         PyErr_Clear();
-        return false;
+        fail(src, "a cell must be a (row, col) pair of integers");
       }
-      const long v = PyLong_AsLong(idx.ptr());
-      if (v == -1 && PyErr_Occurred()) {
-        PyErr_Clear();
-        return false;
+      int overflow = 0;
+      const long long v = PyLong_AsLongLongAndOverflow(idx.ptr(), &overflow);
+      if (overflow != 0 || v < std::numeric_limits<int>::min() ||
+          v > std::numeric_limits<int>::max()) {
+        fail(src, "a cell index must fit in 32 bits (|index| < 2^31)");
       }
       (k == 0 ? value.row : value.col) = static_cast<int>(v);
     }
     return true;
+  }
+
+  [[noreturn]] static void fail(handle src, const char* what) {
+    throw value_error(std::string(what) + ", got " + repr(src).cast<std::string>());
   }
 
   static handle cast(const chairnav::Cell& c, return_value_policy, handle) {

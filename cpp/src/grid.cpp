@@ -14,19 +14,23 @@ std::string to_string(const Cell& c) {
   return "(" + std::to_string(c.row) + ", " + std::to_string(c.col) + ")";
 }
 
-namespace {
-void check_shape(int rows, int cols, double resolution, const Vec2& origin) {
+void check_grid_shape(long long rows, long long cols) {
   if (rows <= 0 || cols <= 0) {
     throw InvalidArgument("grid shape must be positive, got " + std::to_string(rows) + "x" +
                           std::to_string(cols));
   }
   // The searches index a copy with a one-cell border by int, and pack vertex ids into 32 bits.
-  const long long padded = (static_cast<long long>(rows) + 2) * (static_cast<long long>(cols) + 2);
-  if (padded > std::numeric_limits<int>::max()) {
+  constexpr long long kMax = std::numeric_limits<int>::max();
+  if (rows > kMax || cols > kMax || (rows + 2) * (cols + 2) > kMax) {
     throw InvalidArgument("grid shape " + std::to_string(rows) + "x" + std::to_string(cols) +
                           " is too large: (rows + 2) * (cols + 2) must be at most " +
-                          std::to_string(std::numeric_limits<int>::max()));
+                          std::to_string(kMax));
   }
+}
+
+namespace {
+void check_shape(int rows, int cols, double resolution, const Vec2& origin) {
+  check_grid_shape(rows, cols);
   require_positive(resolution, "resolution");
   require_finite(origin.x(), "origin x");
   require_finite(origin.y(), "origin y");

@@ -567,6 +567,9 @@ class DStarLite:
         The configuration-space grid; for an array, nonzero means blocked.
     start, goal : tuple[int, int]
         (row, col) cells; outside the grid or blocked raises ValueError naming the cell.
+    
+    Calls on one planner from several threads are serialised (each waits for the one running, without
+    holding the GIL); different planners run in parallel.
     """
     def __copy__(self) -> DStarLite:
         ...
@@ -619,7 +622,7 @@ class DStarLite:
     @property
     def memory_bytes(self) -> int:
         """
-        Bytes of search state: g and rhs (16 per cell) and the queue's entries (24 each).
+        Bytes of search state: g and rhs (16 per cell), the queue (16 per entry, with its index) and an update buffer; the grid and its padded copy (about 2 bytes per cell) are not counted.
         """
     @property
     def path_cost(self) -> float:
@@ -634,7 +637,7 @@ class DStarLite:
     @property
     def queue_size(self) -> int:
         """
-        Vertices in the priority queue now.
+        Entries in the priority queue now (outdated ones, which the queue skips lazily, included).
         """
     @property
     def start(self) -> tuple[int, int]:

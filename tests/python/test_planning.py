@@ -97,7 +97,8 @@ def test_accepts_every_occupancy_form():
         blocked.astype(np.uint8),
         blocked.astype(np.int64) * 7,
         np.asfortranarray(blocked),
-        blocked.T.copy().T,  # a non-contiguous view
+        np.repeat(np.repeat(blocked, 2, axis=0), 3, axis=1)[::2, ::3],  # a strided view
+        blocked[::-1, ::-1][::-1, ::-1],  # negative strides, undone
         cn.OccupancyGrid(blocked, resolution=0.1),
     ]
     for form in forms:
@@ -144,6 +145,83 @@ def test_errors_name_the_bad_value():
         p.update_cells(np.array([[1.0, 2.0]]))
     with pytest.raises(ValueError, match=r"^start \(0, 10\) is outside the 10x10 grid$"):
         p.move_start((0, 10))
+
+
+@pytest.mark.parametrize(
+    "call, message",
+    [
+        # Indices beyond 32 bits are rejected, never wrapped onto another cell.
+        (lambda p, b: cn.astar(b, (2**32, 0), (9, 9)), r"must fit in 32 bits.*\(4294967296, 0\)"),
+        (lambda p, b: p.move_start((2**32 + 4, 4)), r"must fit in 32 bits"),
+        (lambda p, b: p.update_cells([(2**32 + 5, 5)]), r"^cells: a cell index must fit in 32"),
+        (lambda p, b: p.update_cells(np.array([[2**63 + 1, 5]], np.uint64)), "fit in 32 bits"),
+        (lambda p, b: cn.waypoints([(2**32, 1)], cn.OccupancyGrid(b)), "^path: a cell index"),
+        # Cells that are not pairs of integers are named.
+        (lambda p, b: cn.astar(b, (1.0, 2), (9, 9)), r"pair of integers, got \(1.0, 2\)$"),
+        (lambda p, b: cn.astar(b, (True, 1), (9, 9)), r"pair of integers, got \(True, 1\)$"),
+        (lambda p, b: cn.DStarLite(b, start=[1, 2, 3], goal=(9, 9)), r"got \[1, 2, 3\]$"),
+        (lambda p, b: p.move_start(None), "pair of integers, got None$"),
+        (lambda p, b: p.update_cells((1, 1)), r"a single cell goes in a list: \[\(1, 1\)\]"),
+        (lambda p, b: p.update_cells(np.ones((2, 2), bool)), "integer .* pairs, got bools$"),
+        # Grid shapes: checked before any copy (the zero-stride views below take no memory).
+        (lambda p, b: cn.astar(None, (0, 0), (9, 9)), "^blocked must be a 2-D .* got None$"),
+        (
+            lambda p, b: cn.astar(np.broadcast_to(b[:1, :1], (2**32 + 3, 1)), (0, 0), (1, 0)),
+            r"^grid shape 4294967299x1 is too large: \(rows \+ 2\) \* \(cols \+ 2\)",
+        ),
+        (
+            lambda p, b: cn.DStarLite(np.broadcast_to(b[:1, :1], (46340, 46340)), (0, 0), (1, 0)),
+            "^grid shape 46340x46340 is too large",
+        ),
+    ],
+)
+def test_bad_cells_and_shapes_raise_value_errors_naming_them(call, message):
+    b = np.zeros((10, 10), bool)
+    p = cn.DStarLite(b, start=(0, 0), goal=(9, 9))
+    with pytest.raises(ValueError, match=message):
+        call(p, b)
+    assert p.start == (0, 0) and p.grid.blocked.sum() == 0  # nothing changed
+
+
+def test_one_planner_used_from_two_threads_stays_consistent():
+    # plan() and update_cells() run without the GIL: the binding must serialise them on one
+    # planner (unserialised, this crashed the interpreter within seconds).
+    import threading
+    import time
+
+    rng = np.random.default_rng(0)
+    blocked = random_grid(rng, 120, 120, 0.15)
+    blocked[0, 0] = blocked[-1, -1] = False
+    p = cn.DStarLite(blocked, start=(0, 0), goal=(119, 119))
+    p.plan()
+    stop = time.perf_counter() + 1.0
+    errors = []
+
+    def planner():
+        while time.perf_counter() < stop:
+            path = p.plan()
+            if any(max(abs(r1 - r0), abs(c1 - c0)) != 1 for (r0, c0), (r1, c1) in zip(path, path[1:])):
+                errors.append(path)
+
+    def mutator():
+        r = np.random.default_rng(1)
+        while time.perf_counter() < stop:
+            p.update_cells(r.integers(1, 118, size=(30, 2)), blocked=r.random(30) < 0.5)
+            p.move_start(tuple(int(x) for x in r.integers(0, 119, size=2)))
+            _ = (p.expanded, p.queue_size, p.memory_bytes, p.grid, repr(p), copy.copy(p))
+
+    threads = [threading.Thread(target=planner), threading.Thread(target=mutator)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert not errors
+    path = p.plan()
+    grid = p.grid.blocked
+    if not (grid[p.start] or grid[p.goal]):
+        assert p.path_cost == pytest.approx(cn.astar(grid, p.start, p.goal)[1], abs=1e-9)
+        if path:
+            check_path(grid, path, p.start, p.goal, p.path_cost)
 
 
 def test_update_cells_forms_and_blocking_the_endpoints():
@@ -204,6 +282,11 @@ def test_dstar_matches_astar_and_scipy_after_random_changes():
                 p.update_cells(cells, blocked=False)
             elif path:
                 p.move_start(path[min(len(path) - 1, int(rng.integers(1, 4)))])
+        # After the changes, D* Lite against the reference that shares no code with it.
+        p.plan()
+        grid = p.grid.blocked
+        if not (grid[p.start] or grid[p.goal]):
+            assert p.path_cost == pytest.approx(scipy_costs(grid, p.start)[p.goal], abs=1e-9)
     assert with_path > CASES * 3
 
 
@@ -272,6 +355,14 @@ def test_waypoint_legs_of_planned_paths_are_in_sight():
         w = cn.waypoints(path, grid)
         legs = np.vstack([grid.cell_center(path[0]), w])
         assert all(cn.line_of_sight(grid, a, b) for a, b in zip(legs, legs[1:]))
+        # Independently of line_of_sight (which made the shortcuts): points every 1/50 cell
+        # along each leg lie in free cells.
+        for a, b in zip(legs, legs[1:]):
+            steps = int(np.ceil(np.linalg.norm(b - a) / 0.1 * 50)) + 1
+            pts = a + np.linspace(0.0, 1.0, steps)[:, None] * (b - a)
+            cols = np.floor((pts[:, 0] - (-2.0)) / 0.1 + 1e-9).astype(int)
+            rows = np.floor((pts[:, 1] - 0.5) / 0.1 + 1e-9).astype(int)
+            assert not blocked[rows.clip(0, 39), cols.clip(0, 39)].any()
         np.testing.assert_allclose(w[-1], grid.cell_center((39, 39)))
 
 

@@ -40,6 +40,9 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal);
 ///
 /// Memory: 16 bytes per cell (g, rhs) plus 16 bytes per queue entry, plus 2 bytes per cell for
 /// the grid and its padded search copy. Copies are independent planners (deep copies).
+///
+/// Not thread-safe: one planner serves one thread at a time (const members included: plan()
+/// changes the search). Different planners share nothing. The Python class serialises its calls.
 class DStarLite {
  public:
   /// Plans on `grid` (its blocked flags are the configuration space) from `start` to `goal`.

@@ -25,6 +25,11 @@ struct Cell {
 /// "(row, col)" for messages.
 std::string to_string(const Cell& cell);
 
+/// Throws InvalidArgument unless a rows x cols grid can be built and planned on: both positive
+/// and (rows + 2) * (cols + 2) <= 2^31 - 1. Wide integers, so a caller can check a shape before it
+/// narrows it to int (or copies the cells).
+void check_grid_shape(long long rows, long long cols);
+
 /// A rows x cols grid of blocked/free cells, row-major, 1 byte per cell (nonzero = blocked).
 class OccupancyGrid {
  public:

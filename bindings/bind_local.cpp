@@ -164,15 +164,17 @@ void add_state(py::class_<T>& cls, const std::vector<const char*>& fields) {
           "The fields as a dict (keyword arguments of the constructor; limits as a dict).");
 }
 
-Command compute_released(const py::object& self, const Pose2& pose, const py::object& waypoint,
-                         const py::object& world_obj, const Command& last_command) {
+// One step with the GIL held. A step takes a few milliseconds, and without the GIL another
+// Python thread could change the World it reads (add_box) or call this planner at the same time:
+// a crash, not a wrong answer. (The Navigator, which owns its world and planner, runs without it.)
+Command compute_step(const py::object& self, const Pose2& pose, const py::object& waypoint,
+                     const py::object& world_obj, const Command& last_command) {
   LocalPlanner& planner = self.cast<LocalPlanner&>();
   const World& world = world_obj.cast<const World&>();
   const Vec2 wp = vec2_from(waypoint, "waypoint");
   // The planner keeps a pointer to the world until the next step (evaluate(), the FCL backend):
   // hold the last world alive, replacing (not accumulating, as keep_alive would) the previous one.
   self.attr("_world") = world_obj;
-  py::gil_scoped_release release;
   return planner.compute({pose, last_command}, wp, world);
 }
 
@@ -381,7 +383,7 @@ void bind_local(py::module_& m) {
           "compute",
           [](const py::object& self, const Pose2& pose, const py::object& waypoint,
              const py::object& world, const Command& last_command) {
-            return compute_released(self, pose, waypoint, world, last_command);
+            return compute_step(self, pose, waypoint, world, last_command);
           },
           py::arg("pose"), py::arg("waypoint"), py::arg("world"),
           py::arg("last_command") = Command{},
@@ -546,13 +548,11 @@ void bind_local(py::module_& m) {
       .def(
           "evaluate_grid",
           [](const PsoPlanner& p, const Eigen::VectorXd& v, const Eigen::VectorXd& w) {
+            // With the GIL held, as compute(): evaluate() reads the last step's world.
             Eigen::MatrixXd f(v.size(), w.size());
-            {
-              py::gil_scoped_release release;
-              for (Eigen::Index i = 0; i < v.size(); ++i) {
-                for (Eigen::Index j = 0; j < w.size(); ++j) {
-                  f(i, j) = p.evaluate({v[i], w[j]}).fitness;
-                }
+            for (Eigen::Index i = 0; i < v.size(); ++i) {
+              for (Eigen::Index j = 0; j < w.size(); ++j) {
+                f(i, j) = p.evaluate({v[i], w[j]}).fitness;
               }
             }
             return f;

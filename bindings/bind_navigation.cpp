@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -247,6 +248,57 @@ std::string sensor_repr(const SensorParams& p) {
   return s.str();
 }
 
+// The Python Navigator. run() and step() drive it without the GIL, so another Python thread could
+// call into it meanwhile and read (or change) what the running thread is writing: a crash, not
+// a wrong answer. They mark it running instead, and every other call on it raises while they do.
+// The flag is read and written only with the GIL held, so it needs no atomics.
+struct PyNavigator : Navigator {
+  using Navigator::Navigator;
+  bool running{false};
+};
+
+void idle(const PyNavigator& n) {
+  if (n.running) {
+    throw std::runtime_error(
+        "this Navigator is running in another thread (run() or step()); use it when that "
+        "returns, or give each thread its own Navigator");
+  }
+}
+
+// Marks a navigator running for its lifetime; made before the GIL is released and gone after it
+// is taken back.
+class Running {
+ public:
+  explicit Running(PyNavigator& n) : n_(n) {
+    idle(n);
+    n.running = true;
+  }
+  ~Running() { n_.running = false; }
+  Running(const Running&) = delete;
+  Running& operator=(const Running&) = delete;
+
+ private:
+  PyNavigator& n_;
+};
+
+// `f(navigator)`, refused while it runs.
+template <class F>
+auto when_idle(F f) {
+  return [f](const PyNavigator& n) {
+    idle(n);
+    return f(static_cast<const Navigator&>(n));
+  };
+}
+
+// A getter of the navigator's state as a copy, refused while it runs.
+template <class R>
+auto idle_getter(R (Navigator::*getter)() const) {
+  return [getter](const PyNavigator& n) {
+    idle(n);
+    return std::decay_t<R>((n.*getter)());
+  };
+}
+
 }  // namespace
 
 void bind_navigation(py::module_& m) {
@@ -439,11 +491,14 @@ or its centre lies within inflation_radius of one (exact distances); the automat
       .def_readwrite("safety_stop", &NavigatorParams::safety_stop)
       .def("validate", &NavigatorParams::validate, "Raise ValueError naming the first bad field.");
 
-  py::class_<Navigator>(m, "Navigator", R"doc(
+  py::class_<PyNavigator>(m, "Navigator", R"doc(
 The closed loop of the paper's Fig. 1: prior map (known obstacles) -> c-space grid -> D* Lite ->
 way-points -> local planner -> unicycle step -> sensor scan of the true world -> D* Lite update
 and re-plan when the path is blocked. The local planner and D* Lite see only the perceived world
-(known obstacles + boxes on the cells the sensor hit); the collision check uses the true world.)doc")
+(known obstacles + boxes on the cells the sensor hit); the collision check uses the true world.
+
+run() and step() work without the GIL; meanwhile any other call on the same navigator raises
+RuntimeError (other navigators run in parallel).)doc")
       .def(py::init([](const World& world, const py::object& bounds, double resolution,
                        const Footprint& footprint, const py::object& start, const py::object& goal,
                        const std::string& planner, const py::object& planner_params,
@@ -455,7 +510,7 @@ and re-plan when the path is blocked. The local planner and D* Lite see only the
              SensorParams sp = sensor.is_none() ? SensorParams{} : sensor.cast<SensorParams>();
              if (seed) sp.seed = *seed;
              auto lp = make_planner(planner, planner_params, footprint, np, seed);
-             return std::make_unique<Navigator>(world, bounds_from(bounds), resolution, footprint,
+             return std::make_unique<PyNavigator>(world, bounds_from(bounds), resolution, footprint,
                                                 pose_from(start, "start"), vec2_from(goal, "goal"),
                                                 std::move(lp), sp, np);
            }),
@@ -471,59 +526,61 @@ acceleration limits no looser than the navigator's; otherwise its dt must equal 
 and its limits must not exceed them); sensor: SensorParams; params: NavigatorParams; seed
 (optional) replaces the planner's and the sensor's seeds. Raises ValueError for a start or goal
 outside the bounds or inside an obstacle.)doc")
-      .def("step", [](Navigator& n) {
+      .def("step", [](PyNavigator& n) {
+             const Running running(n);
              py::gil_scoped_release release;
              return to_string(n.step());
            },
            "One control period; returns the status: \"running\", \"reached\", \"collision\", "
            "\"no_path\" or \"timeout\".")
-      .def("run", [](Navigator& n) {
+      .def("run", [](PyNavigator& n) {
+             const Running running(n);
              py::gil_scoped_release release;
              return to_string(n.run());
            },
            "Step until the run ends (at the latest after max_time); returns the status. Releases "
            "the GIL.")
-      .def_property_readonly("status", [](const Navigator& n) { return to_string(n.status()); })
-      .def_property_readonly("time", &Navigator::time, "[s]")
-      .def_property_readonly("pose", &Navigator::pose, "current pose [m, rad]")
-      .def_property_readonly("goal", [](const Navigator& n) { return py::make_tuple(n.goal().x(), n.goal().y()); },
+      .def_property_readonly("status", when_idle([](const Navigator& n) { return to_string(n.status()); }))
+      .def_property_readonly("time", idle_getter(&Navigator::time), "[s]")
+      .def_property_readonly("pose", idle_getter(&Navigator::pose), "current pose [m, rad]")
+      .def_property_readonly("goal", when_idle([](const Navigator& n) { return py::make_tuple(n.goal().x(), n.goal().y()); }),
                              "[m]")
-      .def_property_readonly("footprint", &Navigator::footprint)
-      .def_property_readonly("params", [](const Navigator& x) { return x.params(); })  // a copy: no unvalidated writes
-      .def_property_readonly("inflation_radius", &Navigator::inflation_radius, "c-space inflation in use [m]")
-      .def_property_readonly("planner", [](const Navigator& n) { return n.planner().name(); },
+      .def_property_readonly("footprint", idle_getter(&Navigator::footprint))
+      .def_property_readonly("params", when_idle([](const Navigator& x) { return x.params(); }))  // a copy: no unvalidated writes
+      .def_property_readonly("inflation_radius", idle_getter(&Navigator::inflation_radius), "c-space inflation in use [m]")
+      .def_property_readonly("planner", when_idle([](const Navigator& n) { return n.planner().name(); }),
                              "the local planner's name")
-      .def("samples", [](const Navigator& n) { return samples_dict(n.samples()); }, R"doc(
+      .def("samples", when_idle([](const Navigator& n) { return samples_dict(n.samples()); }), R"doc(
 The records as numpy arrays, one entry per control step plus the final state: t [s], x, y [m],
 theta [rad], v [m/s], w [rad/s] (the command applied from t on), waypoint_x, waypoint_y [m],
 waypoint_index, clearance to the true world [m], local_compute_time, global_compute_time and their
 sum compute_time [s] (NaN for the final state), safety_stop (bool: the command was replaced by the
 safety stop).)doc")
-      .def_property_readonly("initial_plan", [](const Navigator& n) { return plan_dict(n.initial_plan()); },
+      .def_property_readonly("initial_plan", when_idle([](const Navigator& n) { return plan_dict(n.initial_plan()); }),
                              "The plan on the prior map: dict t, path (K, 2) cells, waypoints (M, 2) [m], "
                              "cost [cells], expanded, compute_time [s], new_cells.")
       .def_property_readonly("replans",
-                             [](const Navigator& n) {
+                             when_idle([](const Navigator& n) {
                                py::list out;
                                for (const auto& r : n.replans()) out.append(plan_dict(r));
                                return out;
-                             },
+                             }),
                              "Every re-plan, as dicts like initial_plan.")
-      .def_property_readonly("path", [](const Navigator& n) { return cells_array(n.path()); },
+      .def_property_readonly("path", when_idle([](const Navigator& n) { return cells_array(n.path()); }),
                              "current cell path (K, 2)")
-      .def_property_readonly("waypoints", [](const Navigator& n) { return points_array(n.waypoints()); },
+      .def_property_readonly("waypoints", when_idle([](const Navigator& n) { return points_array(n.waypoints()); }),
                              "current way-points (M, 2) [m]")
-      .def_property_readonly("waypoint_index", &Navigator::waypoint_index)
-      .def_property_readonly("sensed_cells", [](const Navigator& n) { return cells_array(n.sensed_cells()); },
+      .def_property_readonly("waypoint_index", idle_getter(&Navigator::waypoint_index))
+      .def_property_readonly("sensed_cells", when_idle([](const Navigator& n) { return cells_array(n.sensed_cells()); }),
                              "cells the sensor found blocked that the map did not have (N, 2)")
-      .def_property_readonly("perceived_world", [](const Navigator& n) { return World(n.perceived_world()); },
+      .def_property_readonly("perceived_world", when_idle([](const Navigator& n) { return World(n.perceived_world()); }),
                              "known obstacles + sensed boxes (a copy)")
-      .def_property_readonly("prior_grid", &Navigator::prior_grid, py::return_value_policy::copy,
+      .def_property_readonly("prior_grid", idle_getter(&Navigator::prior_grid), py::return_value_policy::copy,
                              "the rasterised prior map (a copy)")
-      .def_property_readonly("cspace_grid", &Navigator::cspace_grid, py::return_value_policy::copy,
+      .def_property_readonly("cspace_grid", idle_getter(&Navigator::cspace_grid), py::return_value_policy::copy,
                              "the perceived c-space grid (a copy)")
-      .def_property_readonly("last_scan", &Navigator::last_scan, py::return_value_policy::copy)
-      .def("metrics", &Navigator::metrics, "The run's figures (compute_metrics), re-plans included.");
+      .def_property_readonly("last_scan", idle_getter(&Navigator::last_scan), py::return_value_policy::copy)
+      .def("metrics", idle_getter(&Navigator::metrics), "The run's figures (compute_metrics), re-plans included.");
 }
 
 }  // namespace chairnav_py

@@ -33,7 +33,8 @@ py::tuple astar_result(const GridPath& r, bool return_expanded) {
   return py::make_tuple(path, r.cost);
 }
 
-GridPath astar_nogil(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
+// A* without the GIL, on a grid no other thread can change meanwhile (set_blocked holds the GIL).
+GridPath astar_nogil(OccupancyGrid grid, const Cell& start, const Cell& goal) {
   py::gil_scoped_release release;
   return astar(grid, start, goal);
 }
@@ -223,8 +224,7 @@ expanded : int
   m.def(
       "astar",
       [](const py::object& blocked, const Cell& start, const Cell& goal, bool return_expanded) {
-        const OccupancyGrid grid = grid_from_array(blocked);
-        return astar_result(astar_nogil(grid, start, goal), return_expanded);
+        return astar_result(astar_nogil(grid_from_array(blocked), start, goal), return_expanded);
       },
       py::arg("blocked"), py::arg("start"), py::arg("goal"), py::arg("return_expanded") = false,
       astar_doc);

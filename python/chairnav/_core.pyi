@@ -2038,6 +2038,9 @@ class Navigator:
     way-points -> local planner -> unicycle step -> sensor scan of the true world -> D* Lite update
     and re-plan when the path is blocked. The local planner and D* Lite see only the perceived world
     (known obstacles + boxes on the cells the sensor hit); the collision check uses the true world.
+    
+    run() and step() work without the GIL; meanwhile any other call on the same navigator raises
+    RuntimeError (other navigators run in parallel).
     """
     def __init__(self, world: World, bounds: typing.Any, resolution: typing.SupportsFloat | typing.SupportsIndex, footprint: Footprint, start: typing.Any, goal: typing.Any, planner: str = 'pso', planner_params: typing.Any = None, sensor: typing.Any = None, params: typing.Any = None, seed: typing.SupportsInt | typing.SupportsIndex | None = None) -> None:
         """

@@ -331,6 +331,22 @@ def test_navigator_steps_one_at_a_time_and_runs_without_the_gil():
         th.join()
     np.testing.assert_array_equal(navs[0].samples()["x"], nav.samples()["x"])
     np.testing.assert_array_equal(navs[1].samples()["x"], nav.samples()["x"])
+    # One navigator while it runs in another thread: every call raises instead of reading the
+    # state the run is writing; once it returns, it is usable again.
+    busy = make()
+    worker = threading.Thread(target=busy.run)
+    worker.start()
+    refused = 0
+    while worker.is_alive():
+        for call in (lambda: busy.pose, lambda: busy.samples(), busy.step, lambda: busy.path):
+            try:
+                call()
+            except RuntimeError as e:
+                assert "running in another thread" in str(e)
+                refused += 1
+    worker.join()
+    assert refused > 0 and busy.status == "reached"
+    np.testing.assert_array_equal(busy.samples()["x"], nav.samples()["x"])
     with pytest.raises(ValueError, match="unknown planner \"astar\""):
         cn.Navigator(cn.World(), BOUNDS, 0.25, cn.Footprint.circle(0.3), (0, 0, 0), (1, 1),
                      planner="astar")

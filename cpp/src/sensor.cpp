@@ -30,6 +30,12 @@ void SensorParams::validate() const {
   if (beams < 1) {
     throw InvalidArgument("beams must be at least 1, got " + std::to_string(beams));
   }
+  // Every control step casts every beam: a count far beyond any real scanner (a few thousand
+  // beams) is a typo that would stall the loop or exhaust memory, not a sensor.
+  if (beams > kMaxBeams) {
+    throw InvalidArgument("beams must be at most " + std::to_string(kMaxBeams) + ", got " +
+                          std::to_string(beams));
+  }
   require_positive(field_of_view, "field_of_view");
   if (field_of_view > kTwoPi + 1e-9) {
     throw InvalidArgument("field_of_view must be at most 2 pi, got " + detail::fmt(field_of_view));

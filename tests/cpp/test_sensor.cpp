@@ -226,6 +226,8 @@ TEST(RangeSensor, EmptyWorldReturnsNothing) {
 
 TEST(RangeSensor, RejectsBadParametersNamingThem) {
   expect_throw_message([] { RangeSensor s(params(0, 1.0, 1.0)); }, "beams must be at least 1, got 0");
+  expect_throw_message([] { RangeSensor s(params(100001, 1.0, 1.0)); },
+                       "beams must be at most 100000, got 100001");
   expect_throw_message([] { RangeSensor s(params(3, 7.0, 1.0)); }, "field_of_view must be at most 2 pi");
   expect_throw_message([] { RangeSensor s(params(3, 1.0, -1.0)); }, "max_range must be positive");
   expect_throw_message([] { RangeSensor s(params(3, 1.0, 1.0, -0.1)); },

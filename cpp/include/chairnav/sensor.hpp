@@ -14,7 +14,8 @@ namespace chairnav {
 /// Range-finder parameters. The defaults describe a common indoor lidar (270 degrees, 1 degree
 /// between beams, 5 m); the paper's Player/Stage laser is not specified further.
 struct SensorParams {
-  int beams{271};                              ///< number of beams [-], >= 1
+  static constexpr int kMaxBeams = 100000;     ///< the most beams a scan may have
+  int beams{271};                              ///< number of beams [-], in [1, kMaxBeams]
   double field_of_view{4.71238898038469};      ///< angular span, centred on the heading [rad], (0, 2 pi]
   double max_range{5.0};                       ///< [m]
   double range_noise_std{0.0};                 ///< std of Gaussian noise added to each hit range [m]

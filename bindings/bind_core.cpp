@@ -72,54 +72,73 @@ std::vector<std::uint8_t> occupancy_bytes(const py::handle& obj, int& rows, int&
   return out;
 }
 
-std::vector<Cell> cells_from(const py::handle& obj, const char* what) {
+namespace {
+
+// A sequence of (row, col) pairs, each through the cell caster (which names a bad one).
+std::vector<Cell> cells_from_sequence(const py::handle& obj, const char* what) {
+  if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj) ||
+      py::isinstance<py::bytes>(obj)) {
+    throw InvalidArgument(std::string(what) + " must be an (N, 2) array of (row, col)");
+  }
   std::vector<Cell> cells;
-  py::array arr = py::array::ensure(obj);
-  if (arr && arr.size() == 0) return cells;
-  const char kind = arr ? arr.dtype().kind() : 'O';
-  if (kind == 'f' || kind == 'O' || (arr.ndim() == 1 && arr.shape(0) == 2) || arr.ndim() != 2 ||
-      arr.shape(1) != 2) {
-    // Fall back to a sequence of pairs (e.g. a list of tuples), each checked individually.
-    if (arr && arr.ndim() == 2 && arr.shape(1) == 2 && kind == 'f') {
-      throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got floats");
-    }
-    if (!py::isinstance<py::sequence>(obj) || py::isinstance<py::str>(obj)) {
-      throw InvalidArgument(std::string(what) + " must be an (N, 2) array of (row, col)");
-    }
-    const auto seq = py::reinterpret_borrow<py::sequence>(obj);
-    for (auto item : seq) {
-      try {
-        cells.push_back(item.cast<Cell>());
-      } catch (const py::builtin_exception&) {  // the cell caster's ValueError, or a cast_error
-        std::string message = std::string(what) + " must be (row, col) integer pairs, got " +
-                              py::repr(item).cast<std::string>();
-        if (seq.size() == 2 && PyIndex_Check(item.ptr())) {
-          message += " (a single cell goes in a list: [" + short_repr(obj) + "])";
-        }
-        throw InvalidArgument(message);
+  const auto seq = py::reinterpret_borrow<py::sequence>(obj);
+  cells.reserve(seq.size());
+  for (auto item : seq) {
+    try {
+      cells.push_back(item.cast<Cell>());
+    } catch (const py::value_error& e) {  // the cell caster's, naming the item
+      std::string message = std::string(what) + ": " + e.what();
+      if (seq.size() == 2 && PyIndex_Check(item.ptr())) {
+        message += " (a single cell goes in a list: [" + short_repr(obj) + "])";
       }
+      throw InvalidArgument(message);
     }
-    return cells;
+  }
+  return cells;
+}
+
+}  // namespace
+
+std::vector<Cell> cells_from(const py::handle& obj, const char* what) {
+  // Only a real ndarray takes the array path: numpy would turn a list mixing uint64 and other
+  // integers into floats, and a list holding a bool or a string into one dtype for all.
+  if (!py::isinstance<py::array>(obj)) return cells_from_sequence(obj, what);
+  const auto arr = py::reinterpret_borrow<py::array>(obj);
+  if (arr.size() == 0) return {};
+  const char kind = arr.dtype().kind();
+  if (arr.ndim() != 2 || arr.shape(1) != 2) {
+    // A single (2,) array is one cell, not a list of them.
+    throw InvalidArgument(std::string(what) + " must be an (N, 2) array of (row, col), got shape " +
+                          py::str(arr.attr("shape")).cast<std::string>());
+  }
+  if (kind == 'f') {
+    throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got floats");
   }
   if (kind == 'b') {
     throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got bools");
   }
+  if (kind == 'O') return cells_from_sequence(obj, what);
   if (kind != 'i' && kind != 'u') {
     throw InvalidArgument(std::string(what) + " must hold integer (row, col) pairs, got dtype " +
                           py::str(arr.dtype()).cast<std::string>());
   }
   // Unsigned 64-bit values above 2^63 would wrap in a signed copy: bound them first.
-  if (kind == 'u' && arr.itemsize() == 8 &&
-      py::module_::import("numpy").attr("any")(arr.attr("__gt__")(
-          py::int_(std::numeric_limits<int>::max()))).cast<bool>()) {
-    throw InvalidArgument(std::string(what) + ": a cell index must fit in 32 bits (|index| < 2^31)");
+  if (kind == 'u' && arr.itemsize() == 8) {
+    const py::object largest = arr.attr("max")();
+    if (largest.cast<unsigned long long>() >
+        static_cast<unsigned long long>(std::numeric_limits<int>::max())) {
+      throw InvalidArgument(std::string(what) +
+                            ": a cell index must fit in 32 bits (|index| < 2^31), got " +
+                            py::str(largest).cast<std::string>());
+    }
   }
   py::array_t<long long, py::array::c_style | py::array::forcecast> a = py::array::ensure(arr);
   const auto* p = a.data();
+  std::vector<Cell> cells;
   cells.reserve(static_cast<std::size_t>(a.shape(0)));
+  constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
     const long long r = p[2 * i], c = p[2 * i + 1];
-    constexpr long long lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
     if (r < lo || r > hi || c < lo || c > hi) {
       throw InvalidArgument(std::string(what) + ": a cell index must fit in 32 bits (|index| < " +
                             "2^31), got (" + std::to_string(r) + ", " + std::to_string(c) + ")");

@@ -79,7 +79,9 @@ struct type_caster<chairnav::Cell> {
   }
 
   [[noreturn]] static void fail(handle src, const char* what) {
-    throw value_error(std::string(what) + ", got " + repr(src).cast<std::string>());
+    std::string shown = repr(src).cast<std::string>();
+    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";  // a huge list is not a message
+    throw value_error(std::string(what) + ", got " + shown);
   }
 
   static handle cast(const chairnav::Cell& c, return_value_policy, handle) {

@@ -146,8 +146,14 @@ OccupancyGrid OccupancyGrid::from_world(const World& world, const Aabb2& bounds,
                           detail::fmt(bounds.min.y()) + ", " + detail::fmt(bounds.max.y()) + ")");
   }
   // Round up to whole cells, forgiving floating-point noise (16 / 1.0 must give 16, not 17).
-  const int cols = static_cast<int>(std::ceil((bounds.max.x() - bounds.min.x()) / resolution - 1e-9));
-  const int rows = static_cast<int>(std::ceil((bounds.max.y() - bounds.min.y()) / resolution - 1e-9));
+  // Checked before narrowing: a tiny resolution over wide bounds must be named, not wrap.
+  const double cols_d = std::ceil((bounds.max.x() - bounds.min.x()) / resolution - 1e-9);
+  const double rows_d = std::ceil((bounds.max.y() - bounds.min.y()) / resolution - 1e-9);
+  constexpr double kTooMany = 4.0e18;  // beyond any grid, still inside long long
+  check_grid_shape(static_cast<long long>(std::min(std::max(rows_d, 1.0), kTooMany)),
+                   static_cast<long long>(std::min(std::max(cols_d, 1.0), kTooMany)));
+  const int cols = static_cast<int>(cols_d);
+  const int rows = static_cast<int>(rows_d);
   OccupancyGrid grid(rows, cols, resolution, bounds.min);
   const ObstacleFilter filter = known_only ? ObstacleFilter::KnownOnly : ObstacleFilter::All;
   // Each cell is tested as a box footprint shrunk by a hair, so an obstacle that only touches a

@@ -159,8 +159,9 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
       if (w < window_.w_min || w > window_.w_max) {
         w = std::clamp(w, window_.w_min, window_.w_max);
         // (The window need not hold w = 0: after a fast turn it may not.)
-        // (w / k > 0, not >= 0: with w clamped to 0 and k < 0, w / k is -0.0, and clamp would
-        // hand back a negative zero and stall the chair for a step.)
+        // (w / k > 0, not >= 0: a w clamped to 0 cannot follow the arc at any speed, so the
+        // regulated speed stands, on either side; with k < 0 the quotient would also be -0.0,
+        // which clamp hands back as a negative zero that stalls the chair for a step.)
         if (k != 0.0 && w / k > 0.0) v = std::clamp(w / k, window_.v_min, v);
       }
       cmd = {v, w};

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import numbers
 import time
 from typing import Any, Dict, List, Mapping, Optional, Tuple
 
@@ -103,6 +102,9 @@ def _coerce(current: Any, value: Any, what: str) -> Any:
         if not isinstance(value, (bool, np.bool_)):
             raise ValueError(f"{what}: expected true or false, got {value!r}")
         return bool(value)
+    if isinstance(value, (bool, np.bool_)) and isinstance(current, (int, float)):
+        # pybind11 would take True as 1 or 1.0: a flag where a number belongs is a mistake.
+        raise ValueError(f"{what}: expected a number, got {value!r}")
     if isinstance(current, int) and not isinstance(current, bool):
         if isinstance(value, float) and value.is_integer():
             return int(value)
@@ -272,9 +274,12 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
         )
     dt_raw = overrides.get("dt", getattr(scn, "dt", 0.1))
     # A string or a bool would convert (float("0.1"), float(True)) but is a mistake, not a period.
-    if isinstance(dt_raw, (bool, np.bool_)) or not isinstance(dt_raw, (numbers.Real, np.floating)):
+    if isinstance(dt_raw, (bool, np.bool_, str, bytes)):
         raise ValueError(f"dt must be a number [s], got {dt_raw!r}")
-    dt = float(dt_raw)
+    try:
+        dt = float(dt_raw)  # any real number: int, numpy scalar, Decimal, Fraction
+    except (TypeError, ValueError):
+        raise ValueError(f"dt must be a number [s], got {dt_raw!r}") from None
     limits = overrides.get("limits", getattr(scn, "limits", None))
     if limits is None:
         limits = cn.UnicycleLimits()

@@ -275,6 +275,14 @@ TEST(PurePursuitPlanner, WallAheadBrakesToStopBeforeTheContact) {
   EXPECT_NEAR(rigid.last_step().braking_scale, 0.5, 0.02);  // the check finds t_c to ~1 mm
   EXPECT_NEAR(c.v, 0.8 * rigid.last_step().braking_scale, 1e-12);
   EXPECT_TRUE(rigid.diagnostics().feasible);
+  // Very large but finite accelerations: beta (sqrt(dt^2 + 2 t_c / beta) - dt) would lose most
+  // of its digits to cancellation; the form used keeps lambda = t_c / dt to rounding.
+  PurePursuitParams stiff = instant;
+  stiff.limits.max_linear_acceleration = 1e15;
+  stiff.limits.max_angular_acceleration = 1e15;
+  PurePursuitPlanner hard(stiff, chair);
+  hard.compute({Pose2(0, 0, 0), {0.8, 0.0}}, Vec2(5, 0), wall_at(0.09));
+  EXPECT_NEAR(hard.last_step().braking_scale, hard.last_step().collision_time / 0.1, 1e-12);
 
   // Closed loop (all heuristics on) against a wall across the way to the way-point: the chair
   // stops short of it.

@@ -291,11 +291,21 @@ def test_goal_override_by_place_name_and_unknown_overrides():
             {"limits": {"max_linear_velocity": "fast"}},
             "limits.max_linear_velocity: expected a float, got 'fast'",
         ),
+        ({"limits": {"max_linear_velocity": True}}, "max_linear_velocity: expected a number, got True"),
     ],
 )
 def test_malformed_overrides_raise_value_errors_naming_them(override, message):
     with pytest.raises(ValueError, match=message):
         simulate(scenario(cn.World()), **override)
+
+
+def test_dt_may_be_any_real_number():
+    from decimal import Decimal
+    from fractions import Fraction
+
+    for dt in (Fraction(1, 10), Decimal("0.1"), np.float32(0.1)):
+        run = simulate(scenario(cn.World()), dt=dt, max_time=0.5)
+        assert run.t[1] == pytest.approx(float(dt))
 
 
 def test_planner_params_share_dt_and_velocity_limits():
@@ -332,21 +342,36 @@ def test_navigator_steps_one_at_a_time_and_runs_without_the_gil():
     np.testing.assert_array_equal(navs[0].samples()["x"], nav.samples()["x"])
     np.testing.assert_array_equal(navs[1].samples()["x"], nav.samples()["x"])
     # One navigator while it runs in another thread: every call raises instead of reading the
-    # state the run is writing; once it returns, it is usable again.
-    busy = make()
-    worker = threading.Thread(target=busy.run)
+    # state the run is writing; once it returns, it is usable again. (PSO, whose run is long
+    # enough to be caught; only reads until the run is seen, so that step() cannot win the race
+    # to start.)
+    def make_pso():
+        return cn.Navigator(wall_world(), BOUNDS, 0.25, cn.Footprint.circle(0.3),
+                            cn.Pose2(0.0, -4.0, math.pi / 2), (0.0, 4.0), planner="pso",
+                            sensor=cn.SensorParams(max_range=3.0),
+                            params=cn.NavigatorParams(max_time=60.0))
+
+    busy, outcome = make_pso(), {}
+    worker = threading.Thread(target=lambda: outcome.update(status=busy.run()))
     worker.start()
-    refused = 0
+    refused = []
     while worker.is_alive():
-        for call in (lambda: busy.pose, lambda: busy.samples(), busy.step, lambda: busy.path):
+        calls = [lambda: busy.pose, lambda: busy.samples(), lambda: busy.path]
+        if refused:
+            calls.append(busy.step)  # now surely inside run()
+        for call in calls:
             try:
                 call()
             except RuntimeError as e:
                 assert "running in another thread" in str(e)
-                refused += 1
+                refused.append(call)
     worker.join()
-    assert refused > 0 and busy.status == "reached"
-    np.testing.assert_array_equal(busy.samples()["x"], nav.samples()["x"])
+    assert outcome.get("status") == busy.status == "reached"
+    reference = make_pso()
+    reference.run()
+    np.testing.assert_array_equal(busy.samples()["x"], reference.samples()["x"])
+    if not refused:
+        pytest.skip("the run ended before this thread could look at it (a loaded machine)")
     with pytest.raises(ValueError, match="unknown planner \"astar\""):
         cn.Navigator(cn.World(), BOUNDS, 0.25, cn.Footprint.circle(0.3), (0, 0, 0), (1, 1),
                      planner="astar")

@@ -173,6 +173,10 @@ def test_errors_name_the_bad_value():
             lambda p, b: cn.DStarLite(np.broadcast_to(b[:1, :1], (46340, 46340)), (0, 0), (1, 0)),
             "^grid shape 46340x46340 is too large",
         ),
+        (
+            lambda p, b: cn.OccupancyGrid.from_world(cn.World(), ((0, 1e10), (0, 1)), 1.0),
+            "^grid shape 1x10000000000 is too large",
+        ),
     ],
 )
 def test_bad_cells_and_shapes_raise_value_errors_naming_them(call, message):
@@ -240,7 +244,13 @@ def test_update_cells_forms_and_blocking_the_endpoints():
     p.move_start((4, 4))
     assert p.plan()[0] == (4, 4) and p.path_cost == pytest.approx(7 * SQRT2)
     p.update_cells(np.empty((0, 2), dtype=int))  # nothing to do
+    p.update_cells([])
     assert p.plan()[0] == (4, 4) and p.expanded == 0
+    # numpy integers of any kind, mixed with Python ints (numpy alone would make these floats).
+    p.update_cells([(np.uint64(3), 9), (np.int32(9), np.uint8(3))])
+    assert p.grid.blocked[3, 9] and p.grid.blocked[9, 3]
+    p.update_cells([(3, 9), (9, 3)], blocked=False)
+    assert p.plan()[0] == (4, 4) and p.path_cost == pytest.approx(7 * SQRT2)
 
 
 def test_dstar_matches_astar_and_scipy_after_random_changes():

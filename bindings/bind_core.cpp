@@ -17,14 +17,11 @@ using namespace chairnav;
 
 namespace chairnav_py {
 
-namespace {
-// repr() for a message, cut to 60 characters: an array's repr can run to pages.
 std::string short_repr(const py::handle& obj) {
   std::string r = py::repr(obj).cast<std::string>();
   if (r.size() > 60) r = r.substr(0, 57) + "...";
   return r;
 }
-}  // namespace
 
 std::vector<std::uint8_t> occupancy_bytes(const py::handle& obj, int& rows, int& cols,
                                           const char* what) {
@@ -127,8 +124,7 @@ std::vector<Cell> cells_from(const py::handle& obj, const char* what) {
     const py::object largest = arr.attr("max")();
     if (largest.cast<unsigned long long>() >
         static_cast<unsigned long long>(std::numeric_limits<int>::max())) {
-      throw InvalidArgument(std::string(what) +
-                            ": a cell index must fit in 32 bits (|index| < 2^31), got " +
+      throw InvalidArgument(std::string(what) + ": " + kCellOutOfRange + ", got " +
                             py::str(largest).cast<std::string>());
     }
   }
@@ -140,8 +136,8 @@ std::vector<Cell> cells_from(const py::handle& obj, const char* what) {
   for (py::ssize_t i = 0; i < a.shape(0); ++i) {
     const long long r = p[2 * i], c = p[2 * i + 1];
     if (r < lo || r > hi || c < lo || c > hi) {
-      throw InvalidArgument(std::string(what) + ": a cell index must fit in 32 bits (|index| < " +
-                            "2^31), got (" + std::to_string(r) + ", " + std::to_string(c) + ")");
+      throw InvalidArgument(std::string(what) + ": " + kCellOutOfRange + ", got (" +
+                            std::to_string(r) + ", " + std::to_string(c) + ")");
     }
     cells.push_back({static_cast<int>(r), static_cast<int>(c)});
   }

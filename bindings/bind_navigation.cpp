@@ -293,10 +293,7 @@ auto when_idle(F f) {
 // A getter of the navigator's state as a copy, refused while it runs.
 template <class R>
 auto idle_getter(R (Navigator::*getter)() const) {
-  return [getter](const PyNavigator& n) {
-    idle(n);
-    return std::decay_t<R>((n.*getter)());
-  };
+  return when_idle([getter](const Navigator& n) { return std::decay_t<R>((n.*getter)()); });
 }
 
 }  // namespace

@@ -35,6 +35,13 @@ chairnav::Vec2 vec2_from(const pybind11::handle& obj, const char* what);
 /// ((xmin, xmax), (ymin, ymax)) -> a box [m]; ValueError showing the expected shape.
 chairnav::Aabb2 bounds_from(const pybind11::handle& obj);
 
+/// repr() for a message, cut to 60 characters: an array's or a long list's repr can run to pages.
+std::string short_repr(const pybind11::handle& obj);
+
+/// The errors of a bad cell, shared by the cell caster and the cell-array path of cells_from.
+inline constexpr char kNotACell[] = "a cell must be a (row, col) pair of integers";
+inline constexpr char kCellOutOfRange[] = "a cell index must fit in 32 bits (|index| < 2^31)";
+
 }  // namespace chairnav_py
 
 namespace pybind11::detail {
@@ -52,7 +59,7 @@ struct type_caster<chairnav::Cell> {
                       PySequence_Check(src.ptr()) && PySequence_Size(src.ptr()) == 2;
     if (!pair) {
       PyErr_Clear();  // PySequence_Size on a non-sized object
-      fail(src, "a cell must be a (row, col) pair of integers");
+      fail(src, chairnav_py::kNotACell);
     }
     auto seq = reinterpret_borrow<sequence>(src);
     for (int k = 0; k < 2; ++k) {
@@ -60,18 +67,18 @@ struct type_caster<chairnav::Cell> {
       // Python and numpy integers; floats and bools are mistakes, not indices.
       if (PyFloat_Check(item.ptr()) || PyBool_Check(item.ptr()) ||
           std::strncmp(Py_TYPE(item.ptr())->tp_name, "numpy.bool", 10) == 0) {
-        fail(src, "a cell must be a (row, col) pair of integers");
+        fail(src, chairnav_py::kNotACell);
       }
       object idx = reinterpret_steal<object>(PyNumber_Index(item.ptr()));
       if (!idx) {
         PyErr_Clear();
-        fail(src, "a cell must be a (row, col) pair of integers");
+        fail(src, chairnav_py::kNotACell);
       }
       int overflow = 0;
       const long long v = PyLong_AsLongLongAndOverflow(idx.ptr(), &overflow);
       if (overflow != 0 || v < std::numeric_limits<int>::min() ||
           v > std::numeric_limits<int>::max()) {
-        fail(src, "a cell index must fit in 32 bits (|index| < 2^31)");
+        fail(src, chairnav_py::kCellOutOfRange);
       }
       (k == 0 ? value.row : value.col) = static_cast<int>(v);
     }
@@ -79,9 +86,7 @@ struct type_caster<chairnav::Cell> {
   }
 
   [[noreturn]] static void fail(handle src, const char* what) {
-    std::string shown = repr(src).cast<std::string>();
-    if (shown.size() > 60) shown = shown.substr(0, 57) + "...";  // a huge list is not a message
-    throw value_error(std::string(what) + ", got " + shown);
+    throw value_error(std::string(what) + ", got " + chairnav_py::short_repr(src));
   }
 
   static handle cast(const chairnav::Cell& c, return_value_policy, handle) {

@@ -150,8 +150,8 @@ OccupancyGrid OccupancyGrid::from_world(const World& world, const Aabb2& bounds,
   const double cols_d = std::ceil((bounds.max.x() - bounds.min.x()) / resolution - 1e-9);
   const double rows_d = std::ceil((bounds.max.y() - bounds.min.y()) / resolution - 1e-9);
   constexpr double kTooMany = 4.0e18;  // beyond any grid, still inside long long
-  check_grid_shape(static_cast<long long>(std::min(std::max(rows_d, 1.0), kTooMany)),
-                   static_cast<long long>(std::min(std::max(cols_d, 1.0), kTooMany)));
+  check_grid_shape(static_cast<long long>(std::min(rows_d, kTooMany)),
+                   static_cast<long long>(std::min(cols_d, kTooMany)));
   const int cols = static_cast<int>(cols_d);
   const int rows = static_cast<int>(rows_d);
   OccupancyGrid grid(rows, cols, resolution, bounds.min);

@@ -9,8 +9,8 @@ blocked, start and goal in opposite corners, a path guaranteed. It prints
 * ``scipy.sparse.csgraph.dijkstra`` from the start on the same 8-connected graph (graph
   construction excluded; the faster of a symmetric directed CSR and ``directed=False``), and how
   many times faster our A* is. The target is measured against the call that can give a path, with
-  ``return_predecessors=True``, as A* gives one; the distances-only call (about 5 % faster, and no
-  path) is printed beside it;
+  ``return_predecessors=True``, as A* gives one; the distances-only call (1-5 % faster in our runs,
+  and no path) is printed beside it;
 * a walk along the path: every ``--every`` steps the chair reveals ``--reveal`` new blocked cells
   among the next cells of its path; D* Lite re-plans (``update_cells`` + ``move_start`` +
   ``plan``) and A* plans from scratch on the same grid. Median and worst times, and A*'s time over

@@ -60,11 +60,30 @@ struct FreeDeleter {
   void operator()(void* p) const { std::free(p); }
 };
 
-// The search proper; returns false (and no path) when G ran out of room.
-template <class G>
-bool search(const OccupancyGrid& grid, const Cell& start, const Cell& goal, GridPath& out) {
+// Penalties of a weighted search (see CellCosts) in the padded layout; unused when unweighted.
+struct Penalties {
+  std::vector<std::uint8_t> q;
+  Cost unit[8]{};
+};
+
+// The search proper; returns false (and no path) when G ran out of room. W: the moves carry the
+// penalties `pen` (only with FullCost: weighted costs do not decompose into step counts).
+template <class G, bool W = false>
+bool search(const OccupancyGrid& grid, const Cell& start, const Cell& goal, GridPath& out,
+            const Penalties* pen = nullptr) {
   detail::PaddedGrid pg(grid);
   const detail::MoveTable& moves = pg.moves();
+  const std::uint8_t* q = W ? pen->q.data() : nullptr;
+  // The cost of move k from u to w.
+  auto move_cost = [&](int k, int u, int w) __attribute__((always_inline)) {
+    if constexpr (W) {
+      return moves.cost[k] + pen->unit[k] * (Cost{q[u]} + Cost{q[w]});
+    } else {
+      (void)u;
+      (void)w;
+      return moves.cost[k];
+    }
+  };
   const int width = pg.width();
   // One byte per vertex besides g: bit 0 blocked (the grid's flag), bit 1 closed. The byte array
   // stays in cache where g does not, so the move tests read it rather than g.
@@ -105,7 +124,7 @@ bool search(const OccupancyGrid& grid, const Cell& start, const Cell& goal, Grid
     const Cost gu = G::decode(wu);
     auto relax = [&](int k, int wr, int wc) __attribute__((always_inline)) {
       const int w = u + moves.offset[k];
-      const Cost cand = gu + moves.cost[k];
+      const Cost cand = gu + move_cost(k, u, w);
       if (cand >= G::decode(g[w])) return;
       if constexpr (std::is_same_v<G, FullCost>) {
         g[w] = cand ^ kInfinity;
@@ -153,13 +172,17 @@ bool search(const OccupancyGrid& grid, const Cell& start, const Cell& goal, Grid
                            so && we && !(state[v + width - 1] & kBlocked),
                            so && ea && !(state[v + width + 1] & kBlocked)};
     int k = 0;
-    while (k < 8 && !(legal[k] && G::decode(g[v + moves.offset[k]]) + moves.cost[k] == gv)) ++k;
+    while (k < 8 && !(legal[k] && G::decode(g[v + moves.offset[k]]) +
+                                          move_cost(k, v + moves.offset[k], v) ==
+                                      gv)) {
+      ++k;
+    }
     // Unreachable while the search invariants hold; a bug must not walk off the grid.
     if (k == 8) throw std::logic_error("astar: no predecessor on an optimal path");
     v += moves.offset[k];
   }
   std::reverse(out.path.begin(), out.path.end());
-  out.cost = detail::path_length_cells(out.path);
+  out.cost = W ? detail::fixed_to_cells(G::decode(g[t])) : detail::path_length_cells(out.path);
   return true;
 }
 
@@ -177,6 +200,28 @@ GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal) {
   if (search<StepCounts>(grid, start, goal, out)) return out;
   out = GridPath{};
   search<FullCost>(grid, start, goal, out);
+  return out;
+}
+
+GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal,
+               const CellCosts& costs) {
+  detail::check_free_endpoint(grid, start, "start");
+  detail::check_free_endpoint(grid, goal, "goal");
+  costs.validate(grid.rows(), grid.cols());
+  if (!costs.active()) return astar(grid, start, goal);
+  GridPath out;
+  if (start == goal) {
+    out.path = {start};
+    out.cost = 0.0;
+    return out;
+  }
+  Penalties pen;
+  pen.q = detail::padded_costs(costs.cost, grid.rows(), grid.cols());
+  for (int k = 0; k < 8; ++k) {
+    pen.unit[k] =
+        detail::penalty_unit(k < 4 ? detail::kOrthogonal : detail::kDiagonal, costs.weight);
+  }
+  search<FullCost, true>(grid, start, goal, out, &pen);
   return out;
 }
 

@@ -14,6 +14,7 @@
 /// (Pell), so that needs q > 170 000 diagonal steps. Reported costs are recomputed in double from
 /// the path's step counts, so they are the exact sums of 1s and sqrt(2)s.
 
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <limits>
@@ -64,6 +65,46 @@ inline double path_length_cells(const std::vector<Cell>& path) {
   }
   constexpr double kSqrt2 = 1.41421356237309504880;
   return static_cast<double>(orthogonal) + kSqrt2 * static_cast<double>(diagonal);
+}
+
+/// A fixed-point cost in cells.
+inline double fixed_to_cells(Cost c) {
+  return static_cast<double>(c) / static_cast<double>(kOrthogonal);
+}
+
+/// Fixed-point penalty per unit of q_u + q_v for a move of length `step`: round(step * weight /
+/// 504) (see CellCosts). Rounding happens once per move kind, so all searches share it exactly.
+inline Cost penalty_unit(Cost step, double weight) {
+  return static_cast<Cost>(std::llround(static_cast<double>(step) * weight / 504.0));
+}
+
+/// The most a single move can cost under `weight` [2^-30 cells].
+inline Cost max_move_cost(double weight) {
+  return kDiagonal + penalty_unit(kDiagonal, weight) * 2 * 252;
+}
+
+/// Throws InvalidArgument when a path over every one of `cells` cells, each move at its most
+/// expensive, could overflow the fixed-point sums (g + h + km must stay below kInfinity).
+inline void check_cost_range(std::size_t cells, double weight) {
+  if (static_cast<double>(cells) * static_cast<double>(max_move_cost(weight)) >
+      static_cast<double>(kInfinity) / 4) {
+    throw InvalidArgument("costs weight " + format_number(weight) + " is too large for a grid of " +
+                          std::to_string(cells) + " cells (the path costs could overflow)");
+  }
+}
+
+/// Costs copied into the padded layout of padded_grid.hpp (a border of zero penalties, which no
+/// move reaches since the border is blocked).
+inline std::vector<std::uint8_t> padded_costs(const std::vector<std::uint8_t>& cost, int rows,
+                                              int cols) {
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(rows + 2) * (cols + 2), 0);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      out[static_cast<std::size_t>(r + 1) * (cols + 2) + c + 1] =
+          cost[static_cast<std::size_t>(r) * cols + c];
+    }
+  }
+  return out;
 }
 
 }  // namespace chairnav::detail

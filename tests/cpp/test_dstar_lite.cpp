@@ -653,3 +653,234 @@ TEST(DStarQueue, StaysExactWithHundredsOfKeyClassesAlive) {
     check_queue_against_reference(rng, 20000, 8000, 12, 20, round);
   }
 }
+
+// ---- Weighted grids (CellCosts): the same guarantees with penalties near obstacles. ----
+
+namespace {
+
+CellCosts random_costs(std::mt19937_64& rng, const OccupancyGrid& g, double weight) {
+  CellCosts costs;
+  costs.weight = weight;
+  costs.cost.resize(g.size());
+  // Mostly smooth bands with some noise, and many exact zeros, like an inflation layer.
+  for (auto& q : costs.cost) q = rng() % 3 == 0 ? 0 : static_cast<std::uint8_t>(rng() % 253);
+  return costs;
+}
+
+// Independent reference: Dijkstra in double over step_cost() * (1 + w (q_a + q_b) / 504).
+double weighted_dijkstra_cost(const OccupancyGrid& g, const CellCosts& costs, const Cell& s,
+                              const Cell& t) {
+  std::vector<double> dist(g.size(), kInf);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
+  dist[g.index(s)] = 0.0;
+  open.push({0.0, g.index(s)});
+  while (!open.empty()) {
+    const auto [d, v] = open.top();
+    open.pop();
+    if (d > dist[v]) continue;
+    const Cell a = g.cell_of_index(v);
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        const Cell b{a.row + dr, a.col + dc};
+        const double c = step_cost(g, a, b);
+        if (c <= 0.0) continue;
+        const double w = c * (1.0 + costs.weight *
+                                        (costs.cost[g.index(a)] + costs.cost[g.index(b)]) / 504.0);
+        if (d + w < dist[g.index(b)]) {
+          dist[g.index(b)] = d + w;
+          open.push({d + w, g.index(b)});
+        }
+      }
+    }
+  }
+  return dist[g.index(t)];
+}
+
+// The weighted double cost of a path (legal steps assumed checked by the caller).
+double weighted_path_cost(const OccupancyGrid& g, const CellCosts& costs,
+                          const std::vector<Cell>& path) {
+  double sum = 0.0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double c = step_cost(g, path[k - 1], path[k]);
+    EXPECT_GT(c, 0.0) << "illegal step " << to_string(path[k - 1]) << " -> "
+                      << to_string(path[k]);
+    sum += c * (1.0 + costs.weight *
+                          (costs.cost[g.index(path[k - 1])] + costs.cost[g.index(path[k])]) / 504.0);
+  }
+  return sum;
+}
+
+}  // namespace
+
+TEST(WeightedAStar, MatchesIndependentWeightedDijkstra) {
+  std::mt19937_64 rng(11);
+  const int cases = std::max(1, env_int("CHAIRNAV_DSTAR_CASES", 400) / 4);
+  const double weights[] = {0.5, 1.0, 2.0, 10.0, 50.0};
+  int with_path = 0;
+  for (int k = 0; k < cases; ++k) {
+    const int rows = 1 + static_cast<int>(rng() % 30);
+    const int cols = 1 + static_cast<int>(rng() % 30);
+    OccupancyGrid g = random_grid(rng, rows, cols, 0.1 * static_cast<double>(rng() % 4));
+    const Cell s = random_cell(rng, g);
+    const Cell t = random_cell(rng, g);
+    g.set_blocked(s, false);
+    g.set_blocked(t, false);
+    const CellCosts costs = random_costs(rng, g, weights[k % 5]);
+    SCOPED_TRACE("case " + std::to_string(k));
+    const GridPath a = astar(g, s, t, costs);
+    const double ref = weighted_dijkstra_cost(g, costs, s, t);
+    if (std::isinf(ref)) {
+      EXPECT_TRUE(a.path.empty());
+      EXPECT_EQ(a.cost, kInf);
+      continue;
+    }
+    ++with_path;
+    ASSERT_FALSE(a.path.empty());
+    EXPECT_EQ(a.path.front(), s);
+    EXPECT_EQ(a.path.back(), t);
+    // Fixed point rounds sqrt(2) and the penalty unit once per move kind: relative 1e-6 at most.
+    EXPECT_NEAR(a.cost, ref, 1e-6 * std::max(1.0, ref));
+    EXPECT_NEAR(weighted_path_cost(g, costs, a.path), ref, 1e-6 * std::max(1.0, ref));
+  }
+  EXPECT_GT(with_path, cases / 3);
+}
+
+TEST(WeightedAStar, ZeroPenaltiesAreTheUnweightedSearch) {
+  std::mt19937_64 rng(3);
+  OccupancyGrid g = random_grid(rng, 40, 40, 0.2);
+  g.set_blocked({0, 0}, false);
+  g.set_blocked({39, 39}, false);
+  CellCosts zero;
+  zero.cost.assign(g.size(), 0);
+  zero.weight = 3.0;
+  const GridPath a = astar(g, {0, 0}, {39, 39});
+  const GridPath b = astar(g, {0, 0}, {39, 39}, zero);
+  ASSERT_FALSE(a.path.empty());
+  EXPECT_NEAR(a.cost, b.cost, 1e-9);
+}
+
+TEST(WeightedDStarLite, MatchesWeightedAStarAfterRandomUpdatesCostsAndMoves) {
+  const int cases = env_int("CHAIRNAV_DSTAR_CASES", 400) / 2;
+  const int shapes[][2] = {{8, 8}, {16, 16}, {25, 40}, {40, 25}, {1, 30}, {30, 2}};
+  const double weights[] = {0.5, 1.0, 2.0, 10.0, 50.0};
+  std::mt19937_64 rng(4048);
+  int with_path = 0;
+  int without = 0;
+  for (int k = 0; k < cases; ++k) {
+    const auto& shape = shapes[k % 6];
+    OccupancyGrid g = random_grid(rng, shape[0], shape[1], 0.1 * static_cast<double>(k % 4));
+    const Cell s = random_cell(rng, g);
+    const Cell t = random_cell(rng, g);
+    g.set_blocked(s, false);
+    g.set_blocked(t, false);
+    DStarLite p(g, s, t, random_costs(rng, g, weights[k % 5]));
+    SCOPED_TRACE("case " + std::to_string(k));
+    for (int step = 0; step < 12; ++step) {
+      const std::vector<Cell> path = p.plan();
+      const OccupancyGrid& cur = p.grid();
+      const bool endpoints_free = !cur.is_blocked(p.start()) && !cur.is_blocked(p.goal());
+      const GridPath ref = endpoints_free ? astar(cur, p.start(), p.goal(), p.costs()) : GridPath{};
+      if (ref.path.empty()) {
+        EXPECT_TRUE(path.empty()) << "D* Lite found a path A* did not";
+        EXPECT_EQ(p.path_cost(), kInf);
+        ++without;
+      } else {
+        ASSERT_FALSE(path.empty()) << "D* Lite found no path, A* found cost " << ref.cost;
+        // Same fixed-point arithmetic on the same graph: the optimal costs agree exactly.
+        EXPECT_EQ(p.path_cost(), ref.cost);
+        EXPECT_EQ(path.front(), p.start());
+        EXPECT_EQ(path.back(), p.goal());
+        EXPECT_NEAR(weighted_path_cost(cur, p.costs(), path), ref.cost,
+                    1e-6 * std::max(1.0, ref.cost));
+        ++with_path;
+      }
+      std::vector<Cell> cells;
+      const int n = 1 + static_cast<int>(rng() % 6);
+      switch (rng() % 5) {
+        case 0: {  // penalties rise or fall on the path and elsewhere (an inflation update)
+          std::vector<std::uint8_t> values;
+          for (int i = 0; i < 2 * n; ++i) {
+            cells.push_back(i % 2 == 0 && !path.empty() ? path[rng() % path.size()]
+                                                        : random_cell(rng, cur));
+            values.push_back(static_cast<std::uint8_t>(rng() % 253));
+          }
+          p.update_costs(cells, values);
+          break;
+        }
+        case 1:
+          for (int i = 0; i < n && !path.empty(); ++i) cells.push_back(path[rng() % path.size()]);
+          p.update_cells(cells, true);
+          break;
+        case 2:
+          for (int i = 0; i < 3 * n; ++i) cells.push_back(random_cell(rng, cur));
+          p.update_cells(cells, false);
+          break;
+        default:
+          if (!path.empty() && rng() % 3 != 0) {
+            p.move_start(path[std::min<std::size_t>(path.size() - 1, 1 + rng() % 4)]);
+          } else {
+            p.move_start(random_cell(rng, cur));
+          }
+          break;
+      }
+    }
+    if (HasFatalFailure() || HasNonfatalFailure()) break;
+  }
+  EXPECT_GT(with_path, cases * 3);
+  EXPECT_GT(without, cases / 4);
+}
+
+TEST(WeightedDStarLite, PenaltiesKeepThePathInTheMiddleOfACorridor) {
+  // A 9-cell-wide corridor whose penalties fall with the distance to its walls: the path runs
+  // along the middle row, at a length of exactly the corridor's.
+  OccupancyGrid g(9, 40);
+  CellCosts costs;
+  costs.weight = 2.0;
+  costs.cost.resize(g.size());
+  for (int r = 0; r < 9; ++r) {
+    const int d = std::min(r, 8 - r);  // 0 at the walls, 4 in the middle
+    for (int c = 0; c < 40; ++c) costs.cost[g.index({r, c})] = static_cast<std::uint8_t>(200 - 50 * d);
+  }
+  DStarLite p(g, {0, 0}, {8, 39}, costs);
+  const std::vector<Cell> path = p.plan();
+  ASSERT_FALSE(path.empty());
+  int middle = 0;
+  for (const Cell& c : path) middle += c.row == 4;
+  EXPECT_GE(middle, 30);
+  // Unweighted, the shortest path is a staircase that never needs the middle row for long.
+  DStarLite flat(g, {0, 0}, {8, 39});
+  ASSERT_FALSE(flat.plan().empty());
+  EXPECT_NEAR(flat.path_cost(), 31 + 8 * kSqrt2, 1e-9);
+}
+
+TEST(WeightedDStarLite, RejectsBadCostsNamingTheProblem) {
+  OccupancyGrid g(4, 5);
+  CellCosts c;
+  c.cost.assign(g.size(), 0);
+  c.cost[g.index({2, 3})] = 253;
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}, c); }),
+            "cost 253 of cell (2, 3) is above 252 (lethal cells are blocked cells, not costs)");
+  c.cost.assign(7, 0);
+  EXPECT_EQ(thrown_message([&] { astar(g, {0, 0}, {3, 4}, c); }),
+            "costs has 7 values for a 4x5 grid");
+  c.cost.assign(g.size(), 0);
+  c.weight = std::nan("");
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}, c); }),
+            "costs weight must be finite, got nan");
+  c.weight = -1.0;
+  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}, c); }),
+            "costs weight must be in [0, 50], got -1");
+  DStarLite unweighted(g, {0, 0}, {3, 4});
+  EXPECT_EQ(thrown_message([&] { unweighted.update_costs({{1, 1}}, {3}); }),
+            "update_costs needs a planner built with costs");
+  c.weight = 1.0;
+  DStarLite p(g, {0, 0}, {3, 4}, c);
+  EXPECT_EQ(thrown_message([&] { p.update_costs({{1, 1}}, {3, 4}); }),
+            "costs has 2 values for 1 cells");
+  EXPECT_EQ(thrown_message([&] { p.update_costs({{1, 9}}, {3}); }),
+            "cell (1, 9) is outside the 4x5 grid");
+  EXPECT_EQ(thrown_message([&] { p.update_costs({{1, 1}}, {255}); }),
+            "cost 255 of cell (1, 1) is above 252");
+  EXPECT_EQ(p.costs().cost[g.index({1, 1})], 0);
+}

@@ -5,8 +5,11 @@
 /// Rules (shared by both): 8-connected moves costing 1 (orthogonal) and sqrt(2) (diagonal) in
 /// cells; a diagonal move is allowed only when both orthogonal cells beside it are free (no corner
 /// cutting); octile-distance heuristic. Costs are in cells (multiply by the resolution for metres).
+/// With `CellCosts` the moves cost more near obstacles (a weighted grid); the heuristic stays the
+/// octile distance, which is still admissible and consistent since no move gets cheaper.
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <vector>
@@ -22,9 +25,30 @@ struct GridPath {
   std::size_t expanded{0};                               ///< nodes expanded
 };
 
+/// Per-cell traversal penalties on Nav2's cost scale: 0 (free space) .. 252 (next to the lethal
+/// c-space); lethal cells are the grid's blocked flags, not costs. The move between 8-neighbours
+/// u and v of length s [cells] costs s * (1 + weight * (q_u + q_v) / 504): symmetric, so a
+/// backward search (D* Lite) and a forward one (A*) see the same graph, and a path through
+/// penalty-free cells costs its length. Held in fixed point as s + round(s * weight / 504) *
+/// (q_u + q_v), so every comparison stays exact and A* and D* Lite agree bit for bit.
+struct CellCosts {
+  static constexpr int kMaxCost = 252;  ///< Nav2's highest non-lethal cost
+  static constexpr double kMaxWeight = 50.0;
+  std::vector<std::uint8_t> cost;  ///< row-major, rows*cols; empty: no penalties
+  double weight{1.0};              ///< penalty scale (dimensionless), 0 .. kMaxWeight
+
+  /// Throws InvalidArgument unless `cost` is empty or rows*cols values <= kMaxCost and `weight`
+  /// is finite in [0, kMaxWeight] (larger weights could overflow the fixed-point path costs).
+  void validate(int rows, int cols) const;
+  bool active() const { return !cost.empty() && weight > 0.0; }
+};
+
 /// Plain A* from scratch: the reference for D* Lite. Start or goal outside the grid or blocked
 /// throws InvalidArgument naming the cell; an unreachable goal returns an empty path.
 GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal);
+/// A* on the weighted grid of `costs` (see CellCosts); the reference for a weighted D* Lite.
+GridPath astar(const OccupancyGrid& grid, const Cell& start, const Cell& goal,
+               const CellCosts& costs);
 
 /// Incremental planner: after `update_cells` / `move_start`, the next `plan()` repairs the
 /// previous search instead of starting over.
@@ -49,6 +73,8 @@ class DStarLite {
   /// Throws InvalidArgument for a start/goal outside the grid or on a blocked cell, e.g.
   /// "start (12, 40) is outside the 10x10 grid" or "goal (3, 4) is blocked".
   DStarLite(OccupancyGrid grid, const Cell& start, const Cell& goal);
+  /// The same on the weighted grid of `costs` (validated; InvalidArgument names the problem).
+  DStarLite(OccupancyGrid grid, const Cell& start, const Cell& goal, CellCosts costs);
   ~DStarLite();
   DStarLite(const DStarLite& other);
   DStarLite& operator=(const DStarLite& other);
@@ -67,12 +93,18 @@ class DStarLite {
   /// Sets each cell to its own flag (`blocked.size()` must equal `cells.size()`); a cell listed
   /// twice takes its last flag.
   void update_cells(const std::vector<Cell>& cells, const std::vector<bool>& blocked);
+  /// Sets the penalty of each cell (values <= CellCosts::kMaxCost; `costs.size()` must equal
+  /// `cells.size()`). Throws InvalidArgument on a planner built without costs, on out-of-bounds
+  /// cells or bad values, before anything changes. Like update_cells, the next plan() repairs.
+  void update_costs(const std::vector<Cell>& cells, const std::vector<std::uint8_t>& costs);
   /// The chair moved to `start` (it need not be adjacent to the old start). Out of bounds throws;
   /// a blocked cell is accepted (plan() then reports no path), as for update_cells.
   void move_start(const Cell& start);
 
   /// The grid with every update applied.
   const OccupancyGrid& grid() const;
+  /// The penalties with every update applied (empty cost vector: an unweighted planner).
+  const CellCosts& costs() const;
   const Cell& start() const;
   const Cell& goal() const;
   /// Nodes expanded by the last plan() (0 when nothing changed since the plan before).

@@ -52,6 +52,7 @@ add_library(chairnav
   cpp/src/recovery.cpp
   cpp/src/navigator_core.cpp
   cpp/src/navigator.cpp
+  cpp/src/footprint_search.cpp
 )
 add_library(chairnav::chairnav ALIAS chairnav)
 target_compile_features(chairnav PUBLIC cxx_std_17)

@@ -20,6 +20,7 @@ set(CHAIRNAV_TEST_UNITS
   navigator
   planner_registry
   recovery
+  footprint_search
 )
 
 foreach(unit IN LISTS CHAIRNAV_TEST_UNITS)

@@ -1,0 +1,195 @@
+#pragma once
+/// Footprint-aware Hybrid-A* search (Dolgov, Thrun, Montemerlo & Diebel 2010, "Path planning for
+/// autonomous vehicles in unknown semi-structured environments") for a differential-drive chair:
+/// the whole rectangle (or circle) is checked against the raw occupancy grid, so the search finds
+/// out whether the chair can really pass a gap or turn into a door that the disc-shaped global
+/// planner (D* Lite on the inflated grid) only assumes it can.
+///
+/// Units: metres, radians, seconds. Poses are those of the drive axle (Pose2).
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "chairnav/footprint.hpp"
+#include "chairnav/geometry.hpp"
+#include "chairnav/grid.hpp"
+
+namespace chairnav {
+
+/// Settings of FootprintSearch. Every field has a default; validate() names the first bad one.
+struct FootprintSearchParams {
+  int headings{72};                ///< heading bins over a full turn (bin width 2 pi / headings)
+  int max_expansions{200000};      ///< work cap: plan() gives up after this many expansions
+  double step{0.0};                ///< primitive length [m]; 0: sqrt(2) * grid resolution
+  double min_turning_radius{0.0};  ///< [m] arcs tighter than this are left out (0: all)
+  int max_arc_bins{1};             ///< arcs turn by 1..max_arc_bins heading bins per step
+  double turn_cost{0.2};           ///< an arc costs step * (1 + turn_cost) [-]
+  double pivot_cost{0.03};         ///< cost of one pivot step (one heading bin) [m-equivalent]
+  double goal_tolerance{0.3};      ///< [m] the axle must end this close to the goal point
+  /// [m] side of the square search box, centred on the start-goal midpoint (grown to contain both
+  /// with the chair's bounding radius around them, clipped to the grid). The axle never leaves it.
+  double window{10.0};
+  /// [m] extra clearance the search keeps around the footprint, so that checking poses a little
+  /// apart along a motion proves the whole swept motion free (see plan()). Must be positive.
+  double sweep_margin{0.02};
+  /// f = g + weight * h: 1 is plain A* (least cost, slow: the 2-D heuristic knows nothing of
+  /// turning); the default 1.3 expands about 20 times fewer nodes for paths a few % longer.
+  double heuristic_weight{1.3};
+  /// Every this many expansions (and at the start) try the analytic shot: pivot to face the goal,
+  /// then drive straight to it. 0: off.
+  int shot_interval{10};
+
+  /// Throws InvalidArgument naming the first bad field (NaN, negative, out of range).
+  void validate() const;
+};
+
+/// What FootprintSearch::plan() found.
+struct FootprintPath {
+  bool found{false};  ///< a collision-free path to the goal region exists and is in `poses`
+  /// Empty when found; otherwise one of "start pose collides", "goal region has no free pose",
+  /// "exhausted: no way through", "expansion cap N reached".
+  std::string reason;
+  /// Axle poses start..goal [m, rad]: the start, then one pose per motion primitive (a straight
+  /// or arc of about `step`, or a one-bin pivot on the spot). Empty when not found.
+  std::vector<Pose2> poses;
+  double cost{0.0};          ///< path cost [m-equivalent]: length, arc and pivot costs
+  std::size_t expanded{0};   ///< search nodes expanded
+  double compute_time{0.0};  ///< wall time of plan() [s]
+};
+
+/// Hybrid-A* for a footprint over a raw occupancy grid.
+///
+/// Motion primitives from a pose at heading bin k (all forward, no reverse): a straight of length
+/// `step`, arcs of length `step` turning left or right by 1..max_arc_bins bins (radius
+/// step / (n * bin width) >= min_turning_radius), and pivots on the spot by one bin either way.
+/// Headings stay exactly on the bins (the start heading is first pivoted to its nearest bin);
+/// positions are continuous, and a (cell, heading bin) keeps the cheapest pose that reached it.
+///
+/// Collision checks are exact-conservative: a footprint overlaps a blocked cell when the closed
+/// polygon meets the closed cell square (touching counts), computed row by row (the polygon's
+/// extent in each cell row against per-row counts of blocked cells) behind a Euclidean distance
+/// transform that accepts or rejects most poses at once. Along a motion the search checks the
+/// footprint grown by `sweep_margin` at poses close enough that no point of the chair moves more
+/// than 2 * sweep_margin between two of them, which proves every intermediate pose free.
+///
+/// The heuristic is a 2-D Dijkstra from the goal region over the window's cells whose centre fits
+/// the footprint at some heading bin (fits_some_heading, computed lazily and cached), or the
+/// caller's cost-to-go; states whose cell it cannot reach are kept (ordered last), so "exhausted:
+/// no way through" means the lattice has no way, not that the heuristic found none.
+///
+/// Not thread-safe: plan() and the const queries reuse mutable scratch buffers (no allocation per
+/// expansion once they have grown). Deterministic: the same inputs give the same path.
+class FootprintSearch {
+ public:
+  /// Throws InvalidArgument for bad params.
+  explicit FootprintSearch(const Footprint& footprint, const FootprintSearchParams& params = {});
+
+  /// The raw occupancy grid (a cell is blocked where an obstacle overlaps it; not inflated).
+  /// Builds the distance transform and the per-row blocked counts once; outside the grid counts
+  /// as blocked.
+  void set_grid(const OccupancyGrid& obstacles);
+  /// Newly blocked cells (a sensor's hits): updates the grid and everything cached. Blocking only;
+  /// an out-of-grid cell throws InvalidArgument (and nothing changes).
+  void update_cells(const std::vector<Cell>& cells);
+
+  /// True iff the footprint at `pose` overlaps a blocked cell square (closed sets) or leaves the
+  /// grid. Exact-conservative: never false for an overlapping pose.
+  bool collides(const Pose2& pose) const;
+  /// Whether some heading bin k (heading k * 2 pi / headings) places the footprint with its axle
+  /// at the centre of cell `c` collision-free. Throws InvalidArgument for a cell outside the grid.
+  bool fits_some_heading(const Cell& c) const;
+
+  /// Hybrid-A* from `start` to any pose whose axle lies within goal_tolerance of `goal` [m]
+  /// (heading free). `heuristic` (optional): cost-to-go [m] per grid cell, row-major, size
+  /// rows * cols, +inf for unreachable; the search uses max(heuristic, straight-line bound).
+  /// Throws InvalidArgument before set_grid(), for a non-finite start or goal, or a heuristic of
+  /// the wrong size.
+  FootprintPath plan(const Pose2& start, const Vec2& goal,
+                     const std::vector<float>* heuristic = nullptr) const;
+
+  const Footprint& footprint() const { return footprint_; }
+  const FootprintSearchParams& params() const { return params_; }
+  /// The grid with every update applied (throws InvalidArgument before set_grid()).
+  const OccupancyGrid& grid() const;
+  bool has_grid() const { return has_grid_; }
+
+ private:
+  // A motion primitive: its heading change [bins], cost and the poses checked along it, in the
+  // frame of its start pose (per heading bin, rotated into the world: dx, dy, cos, sin).
+  struct Sample {
+    double dx, dy, c, s;
+  };
+  struct Primitive {
+    int dk{0};
+    double cost{0.0};
+    int samples{0};
+    std::vector<Sample> world;  // [k * samples + i], the last one is the end pose
+  };
+  struct Node {
+    double x, y, g;
+    std::int32_t parent;
+    std::int32_t bin;
+    bool closed;
+  };
+  struct QueueEntry {
+    double f, g;
+    std::int32_t node;
+  };
+
+  // Footprint geometry in the body frame (axle at the origin), grown by `margin` [m].
+  bool hits(double x, double y, double c, double s, double margin) const;
+  bool hits_rows(double x, double y, double c, double s, double margin) const;
+  bool fits_heading_at(int row, int col, int k) const;
+  bool fits_uncached(int row, int col) const;
+  bool fits_cell(int row, int col) const;  // cached, unchecked
+  void build_primitives();
+  void build_masks();
+  void compute_distance_field();
+  void compute_row_counts(int row);
+  double edt_at(double x, double y) const;  // [m]; -1 outside the padded grid
+  bool blocked_in_row(int row, int c0, int c1) const;
+  bool sweep_free(double x, double y, int k, const Primitive& p) const;
+  Primitive make_primitive(int dk, double length, double cost) const;
+  bool try_shot(const Node& from, const Vec2& goal, double& cost) const;
+
+  Footprint footprint_;
+  FootprintSearchParams params_;
+  double bin_{0.0};          // heading bin width [rad]
+  double step_{0.0};         // primitive length [m]
+  std::vector<double> cos_;  // per heading bin
+  std::vector<double> sin_;
+  std::vector<Primitive> primitives_;
+  std::vector<Primitive> pivots_;  // [0]: +1 bin, [1]: -1 bin (also in primitives_)
+
+  bool has_grid_{false};
+  OccupancyGrid grid_{1, 1};
+  double res_{1.0};
+  // Distance from each cell centre to the nearest blocked cell centre [m] over the grid padded by
+  // one blocked ring ((rows + 2) x (cols + 2)), capped at cap_ (incremental updates stay exact).
+  std::vector<float> edt_;
+  double cap_{0.0};
+  // Per row: blocked cells in columns [0, c) at [row * (cols + 1) + c].
+  std::vector<std::int32_t> row_counts_;
+  // Per heading bin: the cell rows (drow, dcol0, dcol1) the footprint overlaps with its axle at a
+  // cell centre (exact: the grid is translation invariant by whole cells).
+  struct Span {
+    int drow, dcol0, dcol1;
+  };
+  std::vector<std::vector<Span>> masks_;
+  mutable std::vector<std::uint8_t> fits_;  // 0 unknown, 1 fits, 2 does not
+  mutable int fit_hint_{0};
+
+  // Search scratch, grown as needed and reused.
+  mutable std::vector<Node> nodes_;
+  mutable std::vector<QueueEntry> heap_;
+  mutable std::vector<std::int32_t> state_node_;
+  mutable std::vector<std::uint32_t> state_stamp_;
+  mutable std::uint32_t stamp_{0};
+  mutable std::vector<float> h2d_;
+  mutable std::vector<std::pair<float, std::int32_t>> dijkstra_heap_;
+  mutable std::vector<Pose2> shot_;
+};
+
+}  // namespace chairnav

@@ -1,0 +1,499 @@
+// FootprintSearch: exact-conservative collision checks against a brute-force polygon/square test,
+// doors and gaps whose answer is known by construction, and the contract.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "chairnav/errors.hpp"
+#include "chairnav/footprint_search.hpp"
+#include "test_support.hpp"
+
+namespace chairnav {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Box {
+  double x0, x1, y0, y1;
+};
+
+// A grid that is blocked everywhere except the cells whose square lies inside one of `free`.
+OccupancyGrid carve(double width, double height, double res, const std::vector<Box>& free) {
+  const int cols = static_cast<int>(std::lround(width / res));
+  const int rows = static_cast<int>(std::lround(height / res));
+  OccupancyGrid g(rows, cols, res);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double x0 = c * res, x1 = x0 + res, y0 = r * res, y1 = y0 + res;
+      bool inside = false;
+      for (const Box& b : free) {
+        inside = inside ||
+                 (x0 >= b.x0 - 1e-9 && x1 <= b.x1 + 1e-9 && y0 >= b.y0 - 1e-9 && y1 <= b.y1 + 1e-9);
+      }
+      g.set_blocked({r, c}, !inside);
+    }
+  }
+  return g;
+}
+
+// --- brute force ---------------------------------------------------------------------------
+
+// Closed convex polygon vs closed axis-aligned square: separating axis theorem over the square's
+// axes and the polygon's edge normals.
+bool polygon_meets_square(const std::vector<Vec2>& poly, double x0, double y0, double side) {
+  const Vec2 sq[4] = {{x0, y0}, {x0 + side, y0}, {x0 + side, y0 + side}, {x0, y0 + side}};
+  std::vector<Vec2> axes = {{1, 0}, {0, 1}};
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
+    axes.emplace_back(-e.y(), e.x());
+  }
+  for (const Vec2& a : axes) {
+    double pmin = 1e300, pmax = -1e300, smin = 1e300, smax = -1e300;
+    for (const Vec2& p : poly) {
+      pmin = std::min(pmin, a.dot(p));
+      pmax = std::max(pmax, a.dot(p));
+    }
+    for (const Vec2& p : sq) {
+      smin = std::min(smin, a.dot(p));
+      smax = std::max(smax, a.dot(p));
+    }
+    if (pmax < smin || smax < pmin) return false;
+  }
+  return true;
+}
+
+bool disc_meets_square(const Vec2& c, double radius, double x0, double y0, double side) {
+  const double dx = std::max({x0 - c.x(), 0.0, c.x() - (x0 + side)});
+  const double dy = std::max({y0 - c.y(), 0.0, c.y() - (y0 + side)});
+  return dx * dx + dy * dy <= radius * radius;
+}
+
+// Footprint at `pose` overlaps a blocked square (closed) or leaves the grid: checked against
+// every cell of the grid, no shortcuts.
+bool brute_collides(const Footprint& fp, const OccupancyGrid& g, const Pose2& pose,
+                    double grow = 0.0) {
+  const double res = g.resolution();
+  const Vec2 o = g.origin();
+  const double gx1 = o.x() + g.cols() * res, gy1 = o.y() + g.rows() * res;
+  std::vector<Vec2> poly;
+  double xmin, xmax, ymin, ymax;
+  if (fp.shape() == Footprint::Shape::Circle) {
+    const double r = fp.radius() + grow;
+    xmin = pose.x - r, xmax = pose.x + r, ymin = pose.y - r, ymax = pose.y + r;
+  } else {
+    const double hl = 0.5 * fp.length() + grow, hw = 0.5 * fp.width() + grow;
+    for (const Vec2& b : {Vec2(fp.offset() - hl, -hw), Vec2(fp.offset() + hl, -hw),
+                          Vec2(fp.offset() + hl, hw), Vec2(fp.offset() - hl, hw)}) {
+      poly.push_back(pose.transform(b));
+    }
+    xmin = ymin = 1e300;
+    xmax = ymax = -1e300;
+    for (const Vec2& p : poly) {
+      xmin = std::min(xmin, p.x()), xmax = std::max(xmax, p.x());
+      ymin = std::min(ymin, p.y()), ymax = std::max(ymax, p.y());
+    }
+  }
+  if (xmin < o.x() || ymin < o.y() || xmax > gx1 || ymax > gy1) return true;
+  const int r0 = std::max(0, static_cast<int>((ymin - o.y()) / res) - 1);
+  const int r1 = std::min(g.rows() - 1, static_cast<int>((ymax - o.y()) / res) + 1);
+  const int c0 = std::max(0, static_cast<int>((xmin - o.x()) / res) - 1);
+  const int c1 = std::min(g.cols() - 1, static_cast<int>((xmax - o.x()) / res) + 1);
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      if (!g.blocked_unchecked(r, c)) continue;
+      const double x0 = o.x() + c * res, y0 = o.y() + r * res;
+      if (x0 > xmax || x0 + res < xmin || y0 > ymax || y0 + res < ymin) continue;
+      const bool meets = fp.shape() == Footprint::Shape::Circle
+                             ? disc_meets_square(pose.position(), fp.radius() + grow, x0, y0, res)
+                             : polygon_meets_square(poly, x0, y0, res);
+      if (meets) return true;
+    }
+  }
+  return false;
+}
+
+// Every pose along the path, primitives interpolated finely (pivots on the spot, arcs of
+// constant curvature through consecutive poses), is free by brute force.
+void expect_path_free(const Footprint& fp, const OccupancyGrid& g, const FootprintPath& path) {
+  ASSERT_FALSE(path.poses.empty());
+  for (std::size_t i = 0; i + 1 < path.poses.size(); ++i) {
+    const Pose2 a = path.poses[i], b = path.poses[i + 1];
+    const double dth = angle_difference(b.theta, a.theta);
+    const double chord = std::hypot(b.x - a.x, b.y - a.y);
+    ASSERT_LT(chord, 0.2) << "pose " << i << " jumps " << chord << " m";
+    const int parts = 1 + static_cast<int>(std::max(chord / 0.005, std::abs(dth) / 0.005));
+    for (int s = 0; s <= parts; ++s) {
+      const double t = double(s) / parts;
+      Pose2 p;
+      if (chord < 1e-12) {
+        p = Pose2(a.x, a.y, a.theta + t * dth);
+      } else if (std::abs(dth) < 1e-12) {
+        p = Pose2(a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.theta);
+      } else {
+        // A forward arc from a turning by dth: chord = 2 R sin(dth / 2).
+        const double radius = chord / (2.0 * std::sin(dth / 2.0));
+        const double u = t * dth;
+        p = Pose2(a.x + radius * (std::sin(a.theta + u) - std::sin(a.theta)),
+                  a.y - radius * (std::cos(a.theta + u) - std::cos(a.theta)), a.theta + u);
+        if (s == parts) {
+          ASSERT_NEAR(p.x, b.x, 1e-6) << "pose " << i << " is not a forward arc";
+          ASSERT_NEAR(p.y, b.y, 1e-6) << "pose " << i << " is not a forward arc";
+        }
+      }
+      ASSERT_FALSE(brute_collides(fp, g, p))
+          << "pose " << i << " + " << t << ": (" << p.x << ", " << p.y << ", " << p.theta << ")";
+    }
+  }
+}
+
+// --- a reference search --------------------------------------------------------------------
+// Breadth-first search over the lattice the search uses (straight and one-bin arcs of
+// sqrt(2) * res, one-bin pivots, 72 bins, a (cell, bin) keeps the first pose that reaches it),
+// with every motion checked by brute force: the footprint grown by the sweep margin at poses
+// close enough that no point moves more than twice the margin between two of them.
+bool lattice_bfs_reaches(const Footprint& fp, const OccupancyGrid& g, const Pose2& start,
+                         const Vec2& goal, const FootprintSearchParams& params) {
+  const int n = params.headings;
+  const double bin = 2 * kPi / n, res = g.resolution(), step = std::sqrt(2.0) * res;
+  const double m = params.sweep_margin;
+  const double rho =
+      std::hypot(std::abs(fp.offset()) + 0.5 * fp.length() + m, 0.5 * fp.width() + m);
+  struct Move {
+    double length;
+    int dk;
+  };
+  const Move moves[] = {{step, 0}, {step, 1}, {step, -1}, {0.0, 1}, {0.0, -1}};
+  auto along = [&](const Pose2& p, const Move& mv, double t) {
+    const double a = t * mv.dk * bin;
+    if (mv.length == 0.0) return Pose2(p.x, p.y, p.theta + a);
+    if (mv.dk == 0) {
+      return Pose2(p.x + t * step * std::cos(p.theta), p.y + t * step * std::sin(p.theta), p.theta);
+    }
+    const double radius = step / (mv.dk * bin);
+    return Pose2(p.x + radius * (std::sin(p.theta + a) - std::sin(p.theta)),
+                 p.y - radius * (std::cos(p.theta + a) - std::cos(p.theta)), p.theta + a);
+  };
+  std::vector<std::uint8_t> seen(g.size() * n, 0);
+  auto key = [&](const Pose2& p, int k) -> long {
+    const Cell c = g.world_to_cell(p.position());
+    if (!g.in_bounds(c)) return -1;
+    return static_cast<long>(g.index(c)) * n + k;
+  };
+  const int k0 = static_cast<int>(std::lround(start.theta / bin) + n) % n;
+  std::deque<std::pair<Pose2, int>> open;
+  open.push_back({Pose2(start.x, start.y, k0 * bin), k0});
+  seen[key(open.front().first, k0)] = 1;
+  while (!open.empty()) {
+    const auto [p, k] = open.front();
+    open.pop_front();
+    if ((p.position() - goal).norm() <= params.goal_tolerance) return true;
+    for (const Move& mv : moves) {
+      const int nk = (k + mv.dk + n) % n;
+      const Pose2 end = along(p, mv, 1.0);
+      const long id = key(end, nk);
+      if (id < 0 || seen[id]) continue;
+      const double travel = mv.length + rho * std::abs(mv.dk) * bin;
+      const int parts = std::max(1, static_cast<int>(std::ceil(travel / (2 * m))));
+      bool free = true;
+      for (int i = 1; i <= parts && free; ++i) {
+        free = !brute_collides(fp, g, along(p, mv, double(i) / parts), m);
+      }
+      if (!free) continue;
+      seen[id] = 1;
+      open.push_back({Pose2(end.x, end.y, nk * bin), nk});
+    }
+  }
+  return false;
+}
+
+// --- collision checks ------------------------------------------------------------------------
+
+TEST(FootprintSearch, CollidesNeverMissesAnOverlap) {
+  std::mt19937 rng(11);
+  const std::vector<Footprint> shapes = {
+      Footprint::rectangle(), Footprint::rectangle(0.5, 0.3, -0.1), Footprint::circle(0.23)};
+  long checks = 0, agree = 0, false_free = 0;
+  for (int world = 0; world < 60; ++world) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const double res = world % 3 == 0 ? 0.1 : 0.05;
+    const int rows = 30 + world % 7, cols = 34 - world % 5;
+    OccupancyGrid g(rows, cols, res, Vec2(-1.3 + 0.1 * u(rng), 0.7 - 0.1 * u(rng)));
+    const double density = 0.002 + 0.03 * u(rng);
+    for (int r = 0; r < rows; ++r) {
+      for (int c = 0; c < cols; ++c) g.set_blocked({r, c}, u(rng) < density);
+    }
+    const Footprint& fp = shapes[world % shapes.size()];
+    FootprintSearch search(fp);
+    search.set_grid(g);
+    for (int i = 0; i < 250; ++i) {
+      const Pose2 pose(g.origin().x() + (u(rng) * 1.1 - 0.05) * cols * res,
+                       g.origin().y() + (u(rng) * 1.1 - 0.05) * rows * res, (2 * u(rng) - 1) * kPi);
+      const bool fast = search.collides(pose);
+      const bool truth = brute_collides(fp, g, pose);
+      ++checks;
+      agree += fast == truth;
+      if (truth && !fast) {
+        ++false_free;
+        ADD_FAILURE() << "false free: world " << world << " pose (" << pose.x << ", " << pose.y
+                      << ", " << pose.theta << ")";
+      }
+    }
+  }
+  EXPECT_EQ(false_free, 0);
+  EXPECT_EQ(agree, checks) << "false collisions (allowed only where closed sets touch)";
+}
+
+TEST(FootprintSearch, FitsSomeHeadingMatchesBruteForce) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  FootprintSearchParams params;
+  params.headings = 24;
+  const Footprint fp = Footprint::rectangle();
+  for (int world = 0; world < 4; ++world) {
+    OccupancyGrid g(36, 40, 0.05);
+    for (int r = 0; r < g.rows(); ++r) {
+      for (int c = 0; c < g.cols(); ++c) g.set_blocked({r, c}, u(rng) < 0.004);
+    }
+    FootprintSearch search(fp, params);
+    search.set_grid(g);
+    int fits = 0;
+    for (int r = 0; r < g.rows(); ++r) {
+      for (int c = 0; c < g.cols(); ++c) {
+        const Vec2 p = g.cell_center({r, c});
+        bool truth = false;
+        for (int k = 0; k < params.headings && !truth; ++k) {
+          truth = !brute_collides(fp, g, Pose2(p.x(), p.y(), k * 2 * kPi / params.headings));
+        }
+        EXPECT_EQ(search.fits_some_heading({r, c}), truth) << "cell (" << r << ", " << c << ")";
+        fits += truth;
+      }
+    }
+    EXPECT_GT(fits, 0);
+  }
+}
+
+TEST(FootprintSearch, UpdateCellsMatchesRebuild) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  OccupancyGrid g(60, 60, 0.05);
+  for (int r = 0; r < 60; ++r) {
+    for (int c = 0; c < 60; ++c) g.set_blocked({r, c}, u(rng) < 0.002);
+  }
+  const Footprint fp = Footprint::rectangle();
+  FootprintSearch incremental(fp);
+  incremental.set_grid(g);
+  for (int r = 0; r < 60; r += 3) {  // fill the fits cache before the update
+    for (int c = 0; c < 60; c += 3) incremental.fits_some_heading({r, c});
+  }
+  std::vector<Cell> added;
+  for (int i = 0; i < 25; ++i) {
+    added.push_back({static_cast<int>(u(rng) * 60), static_cast<int>(u(rng) * 60)});
+    g.set_blocked(added.back());
+  }
+  incremental.update_cells(added);
+  FootprintSearch fresh(fp);
+  fresh.set_grid(g);
+  EXPECT_EQ(incremental.grid().cells(), g.cells());
+  for (int i = 0; i < 3000; ++i) {
+    const Pose2 pose(u(rng) * 3.0, u(rng) * 3.0, (2 * u(rng) - 1) * kPi);
+    ASSERT_EQ(incremental.collides(pose), fresh.collides(pose)) << i;
+  }
+  for (int r = 0; r < 60; ++r) {
+    for (int c = 0; c < 60; ++c) {
+      ASSERT_EQ(incremental.fits_some_heading({r, c}), fresh.fits_some_heading({r, c}))
+          << "cell (" << r << ", " << c << ")";
+    }
+  }
+  testing::expect_throw_message([&] { incremental.update_cells({{60, 0}}); }, "(60, 0)");
+}
+
+// --- planning --------------------------------------------------------------------------------
+
+// A 1.6 m corridor along x; a 1.0 m door in its upper wall leads into a room.
+OccupancyGrid door_world(double door = 1.0) {
+  return carve(8.0, 6.0, 0.05,
+               {{0.5, 7.5, 0.5, 2.1}, {4.0, 4.0 + door, 2.1, 2.2}, {2.5, 6.5, 2.2, 5.5}});
+}
+
+TEST(FootprintSearch, PassesOneMetreDoorIntoSideRoom) {
+  const OccupancyGrid g = door_world();
+  const Footprint fp = Footprint::rectangle();
+  FootprintSearch search(fp);
+  search.set_grid(g);
+  const Pose2 start(1.5, 1.3, 0.1);
+  const Vec2 goal(4.5, 4.0);
+  const FootprintPath path = search.plan(start, goal);
+  ASSERT_TRUE(path.found) << path.reason;
+  EXPECT_EQ(path.reason, "");
+  EXPECT_EQ(path.poses.front().x, start.x);
+  EXPECT_EQ(path.poses.front().theta, start.theta);
+  EXPECT_LE((path.poses.back().position() - goal).norm(), search.params().goal_tolerance);
+  EXPECT_GT(path.expanded, 0u);
+  EXPECT_GT(path.compute_time, 0.0);
+  std::printf("%zu poses, %zu expanded, %.1f ms\n", path.poses.size(), path.expanded,
+              path.compute_time * 1e3);
+  expect_path_free(fp, g, path);
+  for (const Pose2& p : path.poses) EXPECT_FALSE(search.collides(p));
+}
+
+TEST(FootprintSearch, SamePlanTwiceGivesTheSamePath) {
+  const OccupancyGrid g = door_world();
+  FootprintSearch search(Footprint::rectangle());
+  search.set_grid(g);
+  const FootprintPath a = search.plan({1.5, 1.3, 0.0}, {4.5, 4.0});
+  const FootprintPath b = search.plan({1.5, 1.3, 0.0}, {4.5, 4.0});
+  FootprintSearch other(Footprint::rectangle());
+  other.set_grid(g);
+  const FootprintPath c = other.plan({1.5, 1.3, 0.0}, {4.5, 4.0});
+  ASSERT_TRUE(a.found);
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  ASSERT_EQ(a.poses.size(), c.poses.size());
+  for (std::size_t i = 0; i < a.poses.size(); ++i) {
+    EXPECT_EQ(a.poses[i].x, b.poses[i].x);
+    EXPECT_EQ(a.poses[i].y, c.poses[i].y);
+    EXPECT_EQ(a.poses[i].theta, c.poses[i].theta);
+  }
+  EXPECT_EQ(a.expanded, c.expanded);
+}
+
+TEST(FootprintSearch, NarrowGapHasNoWayThrough) {
+  // A wall across the corridor at x = 4.0..4.1 with a 0.6 m gap: the chair is 0.7 m wide.
+  const OccupancyGrid g =
+      carve(8.0, 3.0, 0.05, {{0.5, 4.0, 0.5, 2.1}, {4.0, 4.1, 1.0, 1.6}, {4.1, 7.5, 0.5, 2.1}});
+  FootprintSearchParams params;
+  params.max_expansions = 2000000;
+  FootprintSearch search(Footprint::rectangle(), params);
+  search.set_grid(g);
+  for (int r = 0; r < g.rows(); ++r) {
+    for (int c = 80; c < 82; ++c) {  // the gap's columns
+      EXPECT_FALSE(search.fits_some_heading({r, c})) << "cell (" << r << ", " << c << ")";
+    }
+  }
+  const FootprintPath path = search.plan({2.0, 1.3, 0.0}, {6.5, 1.3});
+  EXPECT_FALSE(path.found);
+  EXPECT_EQ(path.reason, "exhausted: no way through");
+  EXPECT_TRUE(path.poses.empty());
+  // The same wall with a 0.9 m gap lets the chair through.
+  const OccupancyGrid wide =
+      carve(8.0, 3.0, 0.05, {{0.5, 4.0, 0.5, 2.1}, {4.0, 4.1, 0.85, 1.75}, {4.1, 7.5, 0.5, 2.1}});
+  search.set_grid(wide);
+  const FootprintPath through = search.plan({2.0, 1.3, 0.0}, {6.5, 1.3});
+  ASSERT_TRUE(through.found) << through.reason;
+  expect_path_free(search.footprint(), wide, through);
+}
+
+TEST(FootprintSearch, ExpansionCapIsReported) {
+  FootprintSearchParams params;
+  params.max_expansions = 50;
+  params.shot_interval = 0;
+  FootprintSearch search(Footprint::rectangle(), params);
+  search.set_grid(door_world());
+  const FootprintPath path = search.plan({1.5, 1.3, 0.0}, {4.5, 4.0});
+  EXPECT_FALSE(path.found);
+  EXPECT_EQ(path.reason, "expansion cap 50 reached");
+  EXPECT_EQ(path.expanded, 50u);
+}
+
+TEST(FootprintSearch, CollidingStartAndBlockedGoalAreReasons) {
+  FootprintSearch search(Footprint::rectangle());
+  search.set_grid(door_world());
+  EXPECT_EQ(search.plan({1.5, 0.6, 0.0}, {4.5, 4.0}).reason, "start pose collides");
+  EXPECT_EQ(search.plan({-3.0, 1.3, 0.0}, {4.5, 4.0}).reason, "start pose collides");
+  EXPECT_EQ(search.plan({1.5, 1.3, 0.0}, {0.2, 5.8}).reason, "goal region has no free pose");
+  EXPECT_EQ(search.plan({1.5, 1.3, 0.0}, {40.0, 2.0}).reason, "goal region has no free pose");
+}
+
+TEST(FootprintSearch, CallerHeuristicIsUsed) {
+  const OccupancyGrid g = door_world();
+  FootprintSearch search(Footprint::rectangle());
+  search.set_grid(g);
+  std::vector<float> zero(g.size(), 0.0f);  // only the straight-line bound remains
+  const FootprintPath path = search.plan({1.5, 1.3, 0.0}, {4.5, 4.0}, &zero);
+  ASSERT_TRUE(path.found) << path.reason;
+  expect_path_free(search.footprint(), g, path);
+  std::vector<float> wrong(10, 0.0f);
+  testing::expect_throws_with(
+      [&] {
+        search.plan({1.5, 1.3, 0.0}, {4.5, 4.0}, &wrong);
+      },
+      "heuristic has 10 values, the grid 19200 cells");
+}
+
+// A 1.0 m corridor with a door at 90 degrees in its upper wall, behind it a room. The 1.1 m
+// chair cannot stand across the corridor, so it must swing its nose into the door while it
+// turns. Each answer is checked independently of the search: a found path pose by pose (pivots
+// and arcs interpolated) by brute force, and "no way through" against the brute-force
+// breadth-first search over the same lattice.
+OccupancyGrid side_door_world(double door) {
+  return carve(7.0, 4.5, 0.05,
+               {{0.5, 6.5, 0.5, 1.5}, {3.0, 3.0 + door, 1.5, 1.6}, {2.0, 5.5, 1.6, 4.0}});
+}
+
+TEST(FootprintSearch, TurnIntoSideDoorIsDecidedByGeometry) {
+  const Footprint fp = Footprint::rectangle();
+  FootprintSearchParams params;
+  params.max_expansions = 3000000;
+  FootprintSearch search(fp, params);
+  const Pose2 start(1.2, 1.0, 0.0);
+  for (double door : {0.8, 0.9, 1.0, 1.2}) {
+    const OccupancyGrid g = side_door_world(door);
+    search.set_grid(g);
+    const Vec2 goal(3.0 + door / 2, 3.0);
+    const FootprintPath path = search.plan(start, goal);
+    SCOPED_TRACE("door " + std::to_string(door));
+    if (door < 0.95) {
+      EXPECT_FALSE(path.found);
+      EXPECT_EQ(path.reason, "exhausted: no way through");
+      EXPECT_FALSE(lattice_bfs_reaches(fp, g, start, goal, params));
+    } else {
+      ASSERT_TRUE(path.found) << path.reason;
+      expect_path_free(fp, g, path);
+    }
+  }
+}
+
+TEST(FootprintSearch, BadParamsNameTheField) {
+  using testing::expect_throws_with;
+  auto with = [](auto set) {
+    FootprintSearchParams p;
+    set(p);
+    return p;
+  };
+  expect_throws_with([&] { with([](auto& p) { p.headings = 2; }).validate(); },
+                     "headings must be in [4, 3600], got 2");
+  expect_throws_with([&] { with([](auto& p) { p.goal_tolerance = NAN; }).validate(); },
+                     "goal_tolerance must be finite, got nan");
+  expect_throws_with([&] { with([](auto& p) { p.pivot_cost = -1; }).validate(); },
+                     "pivot_cost must be non-negative, got -1");
+  expect_throws_with([&] { with([](auto& p) { p.window = 0; }).validate(); },
+                     "window must be positive, got 0");
+  expect_throws_with([&] { with([](auto& p) { p.sweep_margin = 0; }).validate(); },
+                     "sweep_margin must be positive, got 0");
+  expect_throws_with([&] { with([](auto& p) { p.max_expansions = 0; }).validate(); },
+                     "max_expansions must be in [1, 2147483647], got 0");
+  expect_throws_with([&] { with([](auto& p) { p.heuristic_weight = 0.5; }).validate(); },
+                     "heuristic_weight must be at least 1, got 0.5");
+  expect_throws_with([&] { with([](auto& p) { p.turn_cost = INFINITY; }).validate(); },
+                     "turn_cost must be finite, got inf");
+  expect_throws_with(
+      [&] { FootprintSearch(Footprint::rectangle(), with([](auto& p) { p.max_arc_bins = 40; })); },
+      "max_arc_bins must be in [0, 18], got 40");
+  FootprintSearch search(Footprint::rectangle());
+  expect_throws_with(
+      [&] {
+        search.plan({0, 0, 0}, {1, 1});
+      },
+      "FootprintSearch has no grid: call set_grid() first");
+  search.set_grid(door_world());
+  testing::expect_throw_message([&] { search.plan({NAN, 0, 0}, {1, 1}); }, "start");
+  testing::expect_throw_message([&] { search.fits_some_heading({-1, 3}); }, "(-1, 3)");
+}
+
+}  // namespace
+}  // namespace chairnav

@@ -208,6 +208,24 @@ bool FootprintSearch::hits(double x, double y, double c, double s, double margin
   if (e - kSqrt2 * res_ > outer + kEps) return false;
   // A blocked centre within `inner` of P lies inside the footprint.
   if (e + res_ / kSqrt2 < inner - kEps) return true;
+  if (footprint_.shape() == Footprint::Shape::Rectangle) {
+    // Cut the rectangle into pieces about as long as it is wide: each piece's disc is much
+    // smaller than the whole one, so a chair beside a wall is still accepted at once.
+    const double hl = 0.5 * footprint_.length() + margin;
+    const double hw = 0.5 * footprint_.width() + margin;
+    const int pieces = std::max(1, static_cast<int>(std::ceil(hl / hw - 1e-9)));
+    if (pieces > 1) {
+      const double piece = 2.0 * hl / pieces;
+      const double radius = std::hypot(0.5 * piece, hw);
+      bool all_clear = true;
+      for (int i = 0; i < pieces && all_clear; ++i) {
+        const double along = off - hl + (i + 0.5) * piece;
+        const double ei = edt_at(x + c * along, y + s * along);
+        all_clear = ei - kSqrt2 * res_ > radius + kEps;
+      }
+      if (all_clear) return false;
+    }
+  }
   return hits_rows(x, y, c, s, margin);
 }
 

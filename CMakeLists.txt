@@ -76,6 +76,7 @@ if(CHAIRNAV_BUILD_PYTHON)
     bindings/bind_local.cpp
     bindings/bind_navigation.cpp
     bindings/bind_smoothing.cpp
+    bindings/bind_footprint_search.cpp
     bindings/guard.cpp)
   target_link_libraries(_core PRIVATE chairnav::chairnav)
   target_compile_options(_core PRIVATE -Wall -Wextra -Wpedantic)

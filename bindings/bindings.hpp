@@ -23,6 +23,7 @@ void bind_planning(pybind11::module_& m);    // D* Lite, A*, way-points
 void bind_local(pybind11::module_& m);       // PSO and the local planners
 void bind_navigation(pybind11::module_& m);  // sensor, navigator, metrics
 void bind_smoothing(pybind11::module_& m);   // the velocity smoother
+void bind_footprint_search(pybind11::module_& m);  // footprint-aware Hybrid-A*
 
 /// The metaclass every chairnav class is created with (guard.cpp): with guard_classes() after
 /// binding, no object can be made by __new__ alone (its C++ value would be uninitialised).

@@ -16,5 +16,6 @@ PYBIND11_MODULE(_core, m) {
   chairnav_py::bind_local(m);
   chairnav_py::bind_smoothing(m);
   chairnav_py::bind_navigation(m);
+  chairnav_py::bind_footprint_search(m);
   chairnav_py::guard_classes(m);
 }

@@ -188,14 +188,14 @@ bool FootprintSearch::hits_rows(double x, double y, double c, double s, double m
   return false;
 }
 
-bool FootprintSearch::hits(double x, double y, double c, double s, double margin) const {
+int FootprintSearch::quick_check(double x, double y, double c, double s, double margin) const {
   // Distance-field shortcuts about the footprint's centre P. The nearest blocked cell centre to
   // P's cell centre is e away; P lies within res/sqrt(2) of its cell centre and a blocked square
   // within res/sqrt(2) of its own centre.
   const double off = footprint_.offset();
   const double cx = x + c * off, cy = y + s * off;
   const double e = edt_at(cx, cy);
-  if (e < 0.0) return true;  // the centre is outside the grid
+  if (e < 0.0) return 1;  // the centre is outside the grid
   double outer, inner;
   if (footprint_.shape() == Footprint::Shape::Circle) {
     outer = inner = footprint_.radius() + margin;
@@ -205,9 +205,9 @@ bool FootprintSearch::hits(double x, double y, double c, double s, double margin
     outer = std::hypot(hl, hw);
     inner = std::min(hl, hw);
   }
-  if (e - kSqrt2 * res_ > outer + kEps) return false;
+  if (e - kSqrt2 * res_ > outer + kEps) return 0;
   // A blocked centre within `inner` of P lies inside the footprint.
-  if (e + res_ / kSqrt2 < inner - kEps) return true;
+  if (e + res_ / kSqrt2 < inner - kEps) return 1;
   if (footprint_.shape() == Footprint::Shape::Rectangle) {
     // Cut the rectangle into pieces about as long as it is wide: each piece's disc is much
     // smaller than the whole one, so a chair beside a wall is still accepted at once.
@@ -223,10 +223,15 @@ bool FootprintSearch::hits(double x, double y, double c, double s, double margin
         const double ei = edt_at(x + c * along, y + s * along);
         all_clear = ei - kSqrt2 * res_ > radius + kEps;
       }
-      if (all_clear) return false;
+      if (all_clear) return 0;
     }
   }
-  return hits_rows(x, y, c, s, margin);
+  return -1;
+}
+
+bool FootprintSearch::hits(double x, double y, double c, double s, double margin) const {
+  const int q = quick_check(x, y, c, s, margin);
+  return q < 0 ? hits_rows(x, y, c, s, margin) : q == 1;
 }
 
 bool FootprintSearch::collides(const Pose2& pose) const {
@@ -258,9 +263,13 @@ bool FootprintSearch::fits_uncached(int row, int col) const {
   }
   if (inner > 0.0 && e < inner - kEps) return false;
   const int n = params_.headings;
+  const Vec2 p = grid_.cell_center({row, col});
   for (int i = 0; i < n; ++i) {
     const int k = (fit_hint_ + i) % n;
-    if (fits_heading_at(row, col, k)) {
+    // The distance-field shortcuts first; the exact per-heading cell mask when they cannot tell.
+    const int q = quick_check(p.x(), p.y(), cos_[k], sin_[k], 0.0);
+    if (q == 1) continue;
+    if (q == 0 || fits_heading_at(row, col, k)) {
       fit_hint_ = k;
       return true;
     }

@@ -6,7 +6,7 @@ import collections.abc
 import numpy
 import numpy.typing
 import typing
-__all__: list[str] = ['ArcCheck', 'Command', 'CommandWindow', 'DStarLite', 'DistanceResult', 'DwaParams', 'DwaPlanner', 'Footprint', 'Integration', 'LaserScan', 'LocalClearance', 'LocalPlanner', 'Metrics', 'NavStep', 'Navigator', 'NavigatorCore', 'NavigatorParams', 'Obstacle', 'OccupancyGrid', 'ParticleSwarm', 'PlannerDiagnostics', 'PlannerParamsBase', 'Pose2', 'PotentialFieldParams', 'PotentialFieldPlanner', 'PsoCandidate', 'PsoOptions', 'PsoParams', 'PsoPlanner', 'PsoResult', 'PurePursuitParams', 'PurePursuitPlanner', 'PurePursuitStep', 'RangeSensor', 'RayHit', 'Scan', 'SensorParams', 'Unicycle', 'UnicycleLimits', 'VelocitySmoother', 'VelocitySmootherParams', 'World', 'angle_difference', 'astar', 'compute_metrics', 'line_of_sight', 'make_planner', 'planner_names', 'planner_params_type', 'waypoints', 'wrap_angle']
+__all__: list[str] = ['ArcCheck', 'Command', 'CommandWindow', 'DStarLite', 'DistanceResult', 'DwaParams', 'DwaPlanner', 'Footprint', 'FootprintPath', 'FootprintSearch', 'FootprintSearchParams', 'Integration', 'LaserScan', 'LocalClearance', 'LocalPlanner', 'Metrics', 'NavStep', 'Navigator', 'NavigatorCore', 'NavigatorParams', 'Obstacle', 'OccupancyGrid', 'ParticleSwarm', 'PlannerDiagnostics', 'PlannerParamsBase', 'Pose2', 'PotentialFieldParams', 'PotentialFieldPlanner', 'PsoCandidate', 'PsoOptions', 'PsoParams', 'PsoPlanner', 'PsoResult', 'PurePursuitParams', 'PurePursuitPlanner', 'PurePursuitStep', 'RangeSensor', 'RayHit', 'Scan', 'SensorParams', 'Unicycle', 'UnicycleLimits', 'VelocitySmoother', 'VelocitySmootherParams', 'World', 'angle_difference', 'astar', 'compute_metrics', 'line_of_sight', 'make_planner', 'planner_names', 'planner_params_type', 'waypoints', 'wrap_angle']
 class Pose2:
     """
     Planar pose of the chair's reference point (axle centre).
@@ -3060,6 +3060,253 @@ class Navigator:
     def waypoints(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         current way-points (M, 2) [m]
+        """
+class FootprintSearchParams:
+    """
+    Settings of FootprintSearch (units: metres, radians). Defaults: 72 heading bins, at most 200000
+    expansions, step sqrt(2) * resolution, no minimum turning radius, one-bin arcs costing 1.2 x their
+    length, 0.03 m per one-bin pivot, goal tolerance 0.3 m, a 10 m search window, 0.02 m sweep margin,
+    heuristic weight 1.3, the analytic shot every 10 expansions.
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def __new__(c, *args, **kwargs):
+        ...
+    @staticmethod
+    def fields() -> list[str]:
+        """
+        The field names, in order.
+        """
+    def __copy__(self) -> FootprintSearchParams:
+        ...
+    def __deepcopy__(self, memo: dict) -> FootprintSearchParams:
+        ...
+    def __eq__(self, arg0: typing.Any) -> bool:
+        ...
+    def __init__(self, *args, **kwargs) -> None:
+        """
+        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, goal_tolerance, window, sweep_margin, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
+        """
+    def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def to_dict(self) -> dict:
+        """
+        The fields as a dict of plain values (the constructor's keyword arguments; nested structs as dicts).
+        """
+    def validate(self) -> None:
+        """
+        Raise ValueError naming the first bad field.
+        """
+    @property
+    def goal_tolerance(self) -> float:
+        """
+        axle distance to the goal that counts [m]
+        """
+    @goal_tolerance.setter
+    def goal_tolerance(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def headings(self) -> int:
+        """
+        heading bins over a full turn
+        """
+    @headings.setter
+    def headings(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def heuristic_weight(self) -> float:
+        """
+        f = g + weight * h (>= 1)
+        """
+    @heuristic_weight.setter
+    def heuristic_weight(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_arc_bins(self) -> int:
+        """
+        arcs turn by 1..max_arc_bins bins per step
+        """
+    @max_arc_bins.setter
+    def max_arc_bins(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def max_expansions(self) -> int:
+        """
+        work cap of one plan()
+        """
+    @max_expansions.setter
+    def max_expansions(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def min_turning_radius(self) -> float:
+        """
+        arcs tighter than this are left out [m]
+        """
+    @min_turning_radius.setter
+    def min_turning_radius(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def pivot_cost(self) -> float:
+        """
+        cost of a one-bin pivot [m-equivalent]
+        """
+    @pivot_cost.setter
+    def pivot_cost(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def shot_interval(self) -> int:
+        """
+        try pivot-and-drive-to-the-goal every this many expansions (0: off)
+        """
+    @shot_interval.setter
+    def shot_interval(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def step(self) -> float:
+        """
+        primitive length [m] (0: sqrt(2) * resolution)
+        """
+    @step.setter
+    def step(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def sweep_margin(self) -> float:
+        """
+        clearance kept around the footprint so swept motions are proved free [m]
+        """
+    @sweep_margin.setter
+    def sweep_margin(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def turn_cost(self) -> float:
+        """
+        an arc costs step * (1 + turn_cost)
+        """
+    @turn_cost.setter
+    def turn_cost(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def window(self) -> float:
+        """
+        side of the square search box about start and goal [m]
+        """
+    @window.setter
+    def window(self, arg1: typing.Any) -> None:
+        ...
+class FootprintPath:
+    """
+    What FootprintSearch.plan() found.
+    """
+    @staticmethod
+    def __new__(c, *args, **kwargs):
+        ...
+    def __repr__(self) -> str:
+        ...
+    @property
+    def compute_time(self) -> float:
+        """
+        Wall time of plan() [s].
+        """
+    @property
+    def cost(self) -> float:
+        """
+        Path cost [m-equivalent].
+        """
+    @property
+    def expanded(self) -> int:
+        """
+        Search nodes expanded.
+        """
+    @property
+    def found(self) -> bool:
+        """
+        A collision-free path reaches the goal region.
+        """
+    @property
+    def poses(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        (N, 3) array of axle poses (x [m], y [m], theta [rad]), start..goal, one per motion primitive; (0, 3) when not found.
+        """
+    @property
+    def reason(self) -> str:
+        """
+        '' when found; else 'start pose collides', 'goal region has no free pose', 'exhausted: no way through' or 'expansion cap N reached'.
+        """
+class FootprintSearch:
+    """
+    Footprint-aware Hybrid-A* (Dolgov et al. 2010) for the differential-drive chair on the raw
+    occupancy grid: forward straights and arcs of about one cell diagonal, pivots on the spot by one
+    heading bin, no reverse. Collision checks are exact-conservative (the footprint polygon against the
+    closed cell squares; outside the grid counts as blocked); swept motions are proved free by checking
+    the footprint grown by ``sweep_margin``. Deterministic. Calls on one search from several threads
+    are serialised.
+    
+    Parameters
+    ----------
+    footprint : Footprint
+        The chair's shape.
+    params : FootprintSearchParams
+        Search settings.
+    """
+    @staticmethod
+    def __new__(c, *args, **kwargs):
+        ...
+    def __init__(self, footprint: Footprint, params: FootprintSearchParams = ...) -> None:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def collides(self, pose: Pose2) -> bool:
+        """
+        True iff the footprint at ``pose`` overlaps a blocked cell square or leaves the grid.
+        """
+    def fits_some_heading(self, cell: tuple[int, int]) -> bool:
+        """
+        Whether some heading bin places the footprint with its axle at the cell's centre collision-free.
+        """
+    def plan(self, start: Pose2, goal: typing.Any, heuristic: typing.Any = None) -> FootprintPath:
+        """
+        Hybrid-A* from ``start`` to any pose whose axle is within ``goal_tolerance`` of ``goal``.
+        
+        Parameters
+        ----------
+        start : Pose2
+            Axle pose [m, rad].
+        goal : tuple[float, float]
+            (x, y) [m]; the heading is free.
+        heuristic : numpy.ndarray, shape (rows, cols), optional
+            Cost-to-go [m] per grid cell (``inf``: unreachable), e.g. a Dijkstra from the goal on the
+            inflated grid; the search takes its maximum with the straight-line bound. Default: a 2-D
+            Dijkstra over the cells that fit the footprint at some heading.
+        
+        Returns
+        -------
+        FootprintPath
+            Releases the GIL while searching. ValueError before ``set_grid`` or for bad arguments.
+        """
+    def set_grid(self, obstacles: OccupancyGrid) -> None:
+        """
+        The raw occupancy grid (not inflated): builds the distance transform and row counts.
+        """
+    def update_cells(self, cells: typing.Any) -> None:
+        """
+        Newly blocked cells, (N, 2) array or sequence of (row, col): updates every cache. Out of the grid raises ValueError (and nothing changes).
+        """
+    @property
+    def footprint(self) -> Footprint:
+        """
+        The footprint searched for.
+        """
+    @property
+    def grid(self) -> OccupancyGrid:
+        """
+        A copy of the grid with every update applied (ValueError before set_grid).
+        """
+    @property
+    def params(self) -> FootprintSearchParams:
+        """
+        A copy of the params.
         """
 def _footprint(arg0: str, arg1: typing.SupportsFloat | typing.SupportsIndex, arg2: typing.SupportsFloat | typing.SupportsIndex, arg3: typing.SupportsFloat | typing.SupportsIndex) -> Footprint:
     ...

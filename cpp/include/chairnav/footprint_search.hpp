@@ -141,6 +141,8 @@ class FootprintSearch {
   // Footprint geometry in the body frame (axle at the origin), grown by `margin` [m].
   bool hits(double x, double y, double c, double s, double margin) const;
   bool hits_rows(double x, double y, double c, double s, double margin) const;
+  // Distance-field shortcuts only: 1 collides, 0 free, -1 cannot tell.
+  int quick_check(double x, double y, double c, double s, double margin) const;
   bool fits_heading_at(int row, int col, int k) const;
   bool fits_uncached(int row, int col) const;
   bool fits_cell(int row, int col) const;  // cached, unchecked

@@ -52,6 +52,7 @@ add_library(chairnav
   cpp/src/recovery.cpp
   cpp/src/navigator_core.cpp
   cpp/src/navigator.cpp
+  cpp/src/footprint_search.cpp
 )
 add_library(chairnav::chairnav ALIAS chairnav)
 target_compile_features(chairnav PUBLIC cxx_std_17)
@@ -75,6 +76,7 @@ if(CHAIRNAV_BUILD_PYTHON)
     bindings/bind_local.cpp
     bindings/bind_navigation.cpp
     bindings/bind_smoothing.cpp
+    bindings/bind_footprint_search.cpp
     bindings/guard.cpp)
   target_link_libraries(_core PRIVATE chairnav::chairnav)
   target_compile_options(_core PRIVATE -Wall -Wextra -Wpedantic)

@@ -147,7 +147,12 @@ PlanRecord GlobalPath::make_plan(double t) {
 bool GlobalPath::plan_initial(const Pose2& pose, double t) {
   const Cell chair = map_.cell_of(pose.position());
   forced_ = forced_cells(chair);
-  dstar_.emplace(dstar_grid(forced_), chair, goal_cell_);
+  if (map_.costs().empty()) {
+    dstar_.emplace(dstar_grid(forced_), chair, goal_cell_);
+  } else {
+    dstar_.emplace(dstar_grid(forced_), chair, goal_cell_,
+                   CellCosts{map_.costs(), map_.cost_layer().weight});
+  }
   initial_ = make_plan(t);
   if (initial_.path.empty()) return false;
   adopt(initial_, pose);
@@ -165,9 +170,16 @@ bool GlobalPath::replan(const Pose2& pose, double t) {
   return true;
 }
 
-bool GlobalPath::learn(const std::vector<Cell>& fresh, const Pose2& pose) {
+bool GlobalPath::learn(const std::vector<Cell>& fresh, const std::vector<Cell>& raised,
+                       const Pose2& pose) {
   const OccupancyGrid& raw = map_.prior();
   cells_since_plan_ += fresh.size();
+  if (!raised.empty() && !map_.costs().empty()) {
+    // Higher penalties alone never block the plan: D* Lite folds them into the next plan.
+    std::vector<std::uint8_t> values(raised.size());
+    for (std::size_t k = 0; k < raised.size(); ++k) values[k] = map_.costs()[raw.index(raised[k])];
+    dstar_->update_costs(raised, values);
+  }
   // D* Lite learns every new cell at once, except those opened for the chair or the goal:
   // prepare_dstar() settles those before the next plan.
   for (const Cell& c : forced_) mark_[raw.index(c)] = 1;

@@ -43,6 +43,7 @@ void NavigatorParams::validate() const {
   // A negative radius selects the automatic one; NaN is a mistake.
   require_finite(inflation_radius, "inflation_radius");
   require_non_negative(inflation_margin, "inflation_margin");
+  CostLayer{cost_weight, cost_scaling_factor, cost_radius}.validate();
   recovery_params().validate();
   smoother.validate();
 }
@@ -148,6 +149,7 @@ struct NavigatorCore::Impl {
   Recovery recovery;
   VelocitySmoother smoother;
   std::vector<Vec2> past;  // the poses driven, for a reverse recovery to back along
+  std::vector<Cell> raised;  // scratch: cells whose penalty the last scan raised
   Pose2 pose;
   double t{0.0};
   Command last_command;
@@ -163,7 +165,8 @@ struct NavigatorCore::Impl {
         params(np),
         unicycle(np.limits),
         planner(std::move(lp)),
-        map(known, bounds, resolution, inflation_radius_for(np, fp), np.use_global_planner),
+        map(known, bounds, resolution, inflation_radius_for(np, fp), np.use_global_planner,
+            CostLayer{np.cost_weight, np.cost_scaling_factor, np.cost_radius}),
         global(map, g, {np.waypoint_radius, np.switch_on_line_of_sight, np.line_of_sight},
                np.use_global_planner),
         recovery(np.recovery_params(), fp, np.dt),
@@ -205,7 +208,9 @@ struct NavigatorCore::Impl {
     if (sensed.empty() || !global.planning() || status != NavStatus::Running) {
       return seconds_since(t0);
     }
-    const bool affected = global.learn(map.inflate_sensed(sensed, global.goal_cell()), pose);
+    raised.clear();
+    const std::vector<Cell> fresh = map.inflate_sensed(sensed, global.goal_cell(), &raised);
+    const bool affected = global.learn(fresh, raised, pose);
     if (affected) replan();
     return seconds_since(t0);
   }

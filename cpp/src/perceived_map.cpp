@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
+#include "chairnav/dstar_lite.hpp"
+#include "chairnav/errors.hpp"
 #include "obstacle_distance.hpp"
 
 namespace chairnav {
@@ -11,14 +14,80 @@ namespace {
 constexpr double kSmallBox = 0.05;  // [m] side of a sensed box placed at the hit point
 }  // namespace
 
+void CostLayer::validate(const char* prefix) const {
+  const std::string p(prefix);
+  require_non_negative(weight, (p + "weight").c_str());
+  if (weight > CellCosts::kMaxWeight) {
+    throw InvalidArgument(p + "weight must be at most " + format_number(CellCosts::kMaxWeight) +
+                          ", got " + format_number(weight));
+  }
+  require_positive(scaling, (p + "scaling_factor").c_str());
+  require_non_negative(radius, (p + "radius").c_str());
+  if (radius > 100.0) {
+    throw InvalidArgument(p + "radius must be at most 100 m, got " + format_number(radius));
+  }
+}
+
 PerceivedMap::PerceivedMap(const World& world, const Aabb2& bounds, double resolution,
-                           double radius, bool plan)
+                           double radius, bool plan, const CostLayer& costs)
     : raw_(OccupancyGrid::from_world(world, bounds, resolution, /*known_only=*/true)),
       cspace_(raw_),
       perceived_(world.filtered(ObstacleFilter::KnownOnly)),
-      radius_(radius) {
+      radius_(radius),
+      layer_(costs) {
+  layer_.validate();
   sensed_.assign(raw_.size(), 0);
   if (plan) build_cspace(world);
+  if (plan && layer_.weight > 0.0 && layer_.radius > 0.0) build_costs();
+}
+
+// Penalties around every blocked cell that borders a free one (the nearest blocked square to a
+// free cell is always such a cell), kept as the maximum over the stamps.
+void PerceivedMap::build_costs() {
+  const double res = raw_.resolution();
+  const double outer = radius_ + layer_.radius;
+  const int reach = static_cast<int>(std::ceil(outer / res + 0.5));
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const double dx = std::max(0.0, std::abs(dc) - 0.5) * res;
+      const double dy = std::max(0.0, std::abs(dr) - 0.5) * res;
+      const double d = std::sqrt(dx * dx + dy * dy);
+      if (d <= radius_ || d > outer) continue;
+      const double q = std::round(252.0 * std::exp(-layer_.scaling * (d - radius_)));
+      if (q >= 1.0) cost_kernel_.push_back({dr, dc, static_cast<std::uint8_t>(q)});
+    }
+  }
+  costs_.assign(raw_.size(), 0);
+  raised_mark_.assign(raw_.size(), 0);
+  const int rows = raw_.rows();
+  const int cols = raw_.cols();
+  const auto& b = raw_.cells();
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (!b[r * cols + c]) continue;
+      const bool border = (r > 0 && !b[(r - 1) * cols + c]) ||
+                          (r + 1 < rows && !b[(r + 1) * cols + c]) ||
+                          (c > 0 && !b[r * cols + c - 1]) || (c + 1 < cols && !b[r * cols + c + 1]);
+      if (border) stamp_costs({r, c}, nullptr);
+    }
+  }
+}
+
+void PerceivedMap::stamp_costs(const Cell& blocked, std::vector<Cell>* raised) {
+  const int rows = raw_.rows();
+  const int cols = raw_.cols();
+  for (const CostOffset& o : cost_kernel_) {
+    const int r = blocked.row + o.dr;
+    const int c = blocked.col + o.dc;
+    if (r < 0 || r >= rows || c < 0 || c >= cols) continue;
+    const int i = r * cols + c;
+    if (costs_[i] >= o.q) continue;
+    costs_[i] = o.q;
+    if (raised && !raised_mark_[i]) {
+      raised_mark_[i] = 1;
+      raised->push_back({r, c});
+    }
+  }
 }
 
 Cell PerceivedMap::cell_of(const Vec2& p) const {
@@ -88,8 +157,16 @@ std::vector<Cell> PerceivedMap::add_scan(const Scan& scan, const Footprint& foot
   return fresh;
 }
 
-std::vector<Cell> PerceivedMap::inflate_sensed(const std::vector<Cell>& sensed, const Cell& goal) {
+std::vector<Cell> PerceivedMap::inflate_sensed(const std::vector<Cell>& sensed, const Cell& goal,
+                                               std::vector<Cell>* raised) {
   std::vector<Cell> fresh;
+  if (!costs_.empty()) {
+    const std::size_t first = raised ? raised->size() : 0;
+    for (const Cell& s : sensed) stamp_costs(s, raised);
+    if (raised) {
+      for (std::size_t k = first; k < raised->size(); ++k) raised_mark_[raw_.index((*raised)[k])] = 0;
+    }
+  }
   for (const Cell& s : sensed) {
     for (const auto& [dr, dc] : kernel_) {
       const Cell c{s.row + dr, s.col + dc};

@@ -470,6 +470,7 @@ TEST(Navigator, SwitchesToTheNextWaypointOnceItIsInView) {
   for (bool los : {true, false}) {
     NavigatorParams p = nav_params(8.0);
     p.waypoint_radius = 0.25;
+    p.cost_weight = 0.0;  // the way-points at the corner itself, as the test describes
     p.switch_on_line_of_sight = los;
     Navigator nav = make(w, Pose2(0, -3, kPi / 2), {2.5, 3.0}, std::make_unique<StraightPlanner>(),
                          sensor(), p);

@@ -45,9 +45,10 @@ class GlobalPath {
   bool plan_initial(const Pose2& pose, double t);
   /// A new plan from `pose` at `t` [s]; false (and no path) when there is none.
   bool replan(const Pose2& pose, double t);
-  /// Tells D* Lite about newly blocked c-space cells; true when the path still ahead of the
-  /// chair at `pose` crosses one of them (a re-plan is due).
-  bool learn(const std::vector<Cell>& fresh, const Pose2& pose);
+  /// Tells D* Lite about newly blocked c-space cells and the cells whose penalty rose (see
+  /// PerceivedMap::inflate_sensed); true when the path still ahead of the chair at `pose`
+  /// crosses a newly blocked cell (a re-plan is due).
+  bool learn(const std::vector<Cell>& fresh, const std::vector<Cell>& raised, const Pose2& pose);
   /// Moves to the next way-point while the chair at `pose` has reached, passed or (with
   /// switch_on_line_of_sight) sees the following one along a lane clear of perceived obstacles.
   void switch_waypoints(const Pose2& pose);

@@ -71,6 +71,12 @@ struct NavigatorParams {
   double inflation_radius{-1.0};  ///< c-space inflation [m]; negative: automatic (see above)
   double inflation_margin{0.02};  ///< added to the half width by the automatic radius [m]
   bool line_of_sight{true};       ///< way-points skip turning points in line of sight
+  /// Costs beyond the lethal c-space for D* Lite (CostLayer, Nav2's inflation layer): the plan
+  /// keeps to the middle of corridors and doors where there is room. Chosen on generated worlds
+  /// (benchmarks/bench_suites.py), not on the shipped scenarios. cost_weight 0 turns them off.
+  double cost_weight{1.0};
+  double cost_scaling_factor{3.0};  ///< [1/m]
+  double cost_radius{1.0};          ///< costs end this far beyond inflation_radius [m]
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an

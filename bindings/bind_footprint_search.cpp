@@ -40,6 +40,17 @@ struct FieldList<FootprintSearchParams> {
   }
 };
 
+py::array_t<double> poses_array(const std::vector<Pose2>& poses) {
+  py::array_t<double> out({static_cast<py::ssize_t>(poses.size()), py::ssize_t{3}});
+  auto v = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    v(k, 0) = poses[k].x;
+    v(k, 1) = poses[k].y;
+    v(k, 2) = poses[k].theta;
+  }
+  return out;
+}
+
 namespace {
 
 // The Python FootprintSearch: the search and the lock that serialises calls on it (plan() reuses
@@ -55,17 +66,6 @@ struct LockedSearch {
   FootprintSearch search;
   std::mutex mutex;
 };
-
-py::array_t<double> poses_array(const std::vector<Pose2>& poses) {
-  py::array_t<double> out({static_cast<py::ssize_t>(poses.size()), py::ssize_t{3}});
-  auto v = out.mutable_unchecked<2>();
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    v(k, 0) = poses[k].x;
-    v(k, 1) = poses[k].y;
-    v(k, 2) = poses[k].theta;
-  }
-  return out;
-}
 
 std::vector<float> heuristic_from(const py::handle& obj, const OccupancyGrid& grid) {
   using Array = py::array_t<float, py::array::c_style | py::array::forcecast>;

@@ -513,7 +513,16 @@ simulation) drives the same stack.)doc")
                              py::return_value_policy::copy)
       .def_property_readonly("recoveries", &NavigatorCore::recoveries)
       .def_property_readonly("reversals", &NavigatorCore::reversals)
-      .def_property_readonly("reversed_distance", &NavigatorCore::reversed_distance, "[m]");
+      .def_property_readonly("reversed_distance", &NavigatorCore::reversed_distance, "[m]")
+      .def_property_readonly(
+          "refined_path", [](const NavigatorCore& c) { return poses_array(c.refined_path()); },
+          "the footprint-aware path being followed, (N, 3) axle poses [m, rad]; empty: none")
+      .def_property_readonly("refinements", &NavigatorCore::refinements,
+                             "footprint searches run so far")
+      .def_property_readonly("impassable_cells", &NavigatorCore::impassable_cells,
+                             "cells the footprint search blocked for D* Lite")
+      .def_property_readonly("refinement_reason", &NavigatorCore::refinement_reason,
+                             "why the last footprint search found nothing ('' when it did)");
 
   py::classh<PyNavigator>(m, "Navigator", guarded(), R"doc(
 The closed loop of the paper's Fig. 1: prior map (known obstacles) -> c-space grid -> D* Lite ->
@@ -593,6 +602,21 @@ outside the bounds or inside an obstacle.)doc")
                              "reverse recoveries that moved")
       .def_property_readonly("reversed_distance", idle_getter(&Navigator::reversed_distance),
                              "how far the reverse recoveries backed up [m]")
+      .def_property_readonly(
+          "refined_path",
+          when_idle([](const Navigator& n) { return poses_array(n.core().refined_path()); }),
+          "the footprint-aware path being followed, (N, 3) axle poses [m, rad]; empty: none")
+      .def_property_readonly("refinements",
+                             when_idle([](const Navigator& n) { return n.core().refinements(); }),
+                             "footprint searches run so far")
+      .def_property_readonly("impassable_cells", when_idle([](const Navigator& n) {
+                               return n.core().impassable_cells();
+                             }),
+                             "cells the footprint search blocked for D* Lite")
+      .def_property_readonly("refinement_reason", when_idle([](const Navigator& n) {
+                               return n.core().refinement_reason();
+                             }),
+                             "why the last footprint search found nothing ('' when it did)")
       .def_property_readonly("time", idle_getter(&Navigator::time), "[s]")
       .def_property_readonly("pose", idle_getter(&Navigator::pose), "current pose [m, rad]")
       .def_property_readonly("goal", when_idle([](const Navigator& n) {

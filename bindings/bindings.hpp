@@ -18,11 +18,11 @@
 
 namespace chairnav_py {
 
-void bind_core(pybind11::module_& m);        // geometry, footprint, world, grid, kinematics
-void bind_planning(pybind11::module_& m);    // D* Lite, A*, way-points
-void bind_local(pybind11::module_& m);       // PSO and the local planners
-void bind_navigation(pybind11::module_& m);  // sensor, navigator, metrics
-void bind_smoothing(pybind11::module_& m);   // the velocity smoother
+void bind_core(pybind11::module_& m);              // geometry, footprint, world, grid, kinematics
+void bind_planning(pybind11::module_& m);          // D* Lite, A*, way-points
+void bind_local(pybind11::module_& m);             // PSO and the local planners
+void bind_navigation(pybind11::module_& m);        // sensor, navigator, metrics
+void bind_smoothing(pybind11::module_& m);         // the velocity smoother
 void bind_footprint_search(pybind11::module_& m);  // footprint-aware Hybrid-A*
 
 /// The metaclass every chairnav class is created with (guard.cpp): with guard_classes() after
@@ -49,6 +49,9 @@ chairnav::Aabb2 bounds_from(const pybind11::handle& obj);
 /// ValueError naming what was passed instead.
 std::shared_ptr<const chairnav::World> world_from(const pybind11::handle& obj,
                                                   const char* what = "world");
+
+/// (N, 3) array of poses (x, y, theta) [m, rad].
+pybind11::array_t<double> poses_array(const std::vector<chairnav::Pose2>& poses);
 
 /// repr() for a message, cut to 60 characters: an array's or a long list's repr can run to pages.
 std::string short_repr(const pybind11::handle& obj);

@@ -172,9 +172,9 @@ bool search(const OccupancyGrid& grid, const Cell& start, const Cell& goal, Grid
                            so && we && !(state[v + width - 1] & kBlocked),
                            so && ea && !(state[v + width + 1] & kBlocked)};
     int k = 0;
-    while (k < 8 && !(legal[k] && G::decode(g[v + moves.offset[k]]) +
-                                          move_cost(k, v + moves.offset[k], v) ==
-                                      gv)) {
+    while (k < 8 &&
+           !(legal[k] &&
+             G::decode(g[v + moves.offset[k]]) + move_cost(k, v + moves.offset[k], v) == gv)) {
       ++k;
     }
     // Unreachable while the search invariants hold; a bug must not walk off the grid.

@@ -19,10 +19,10 @@ using detail::HeapKey;
 using detail::kInfinity;
 
 struct DStarLite::Impl {
-  OccupancyGrid grid;     // the caller's view, kept current
-  detail::PaddedGrid pg;  // the same flags with a blocked border: the search's view
-  CellCosts costs;        // the caller's view of the penalties, kept current
-  bool weighted;          // costs.active(): the searches take the weighted move costs
+  OccupancyGrid grid;            // the caller's view, kept current
+  detail::PaddedGrid pg;         // the same flags with a blocked border: the search's view
+  CellCosts costs;               // the caller's view of the penalties, kept current
+  bool weighted;                 // costs.active(): the searches take the weighted move costs
   std::vector<std::uint8_t> pq;  // penalties in the padded layout (empty when unweighted)
   Cost unit[8];                  // fixed-point penalty per unit of q_u + q_v, per move
   Cell start;
@@ -343,10 +343,10 @@ void CellCosts::validate(int rows, int cols) const {
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (cost[i] > kMaxCost) {
-      throw InvalidArgument("cost " + std::to_string(cost[i]) + " of cell " +
-                            to_string(Cell{static_cast<int>(i / cols), static_cast<int>(i % cols)}) +
-                            " is above " + std::to_string(kMaxCost) +
-                            " (lethal cells are blocked cells, not costs)");
+      throw InvalidArgument(
+          "cost " + std::to_string(cost[i]) + " of cell " +
+          to_string(Cell{static_cast<int>(i / cols), static_cast<int>(i % cols)}) + " is above " +
+          std::to_string(kMaxCost) + " (lethal cells are blocked cells, not costs)");
     }
   }
   if (active()) detail::check_cost_range(n, weight);
@@ -402,9 +402,8 @@ void DStarLite::update_costs(const std::vector<Cell>& cells,
   for (std::size_t k = 0; k < cells.size(); ++k) {
     impl_->grid.check_in_bounds(cells[k], "cell");
     if (costs[k] > CellCosts::kMaxCost) {
-      throw InvalidArgument("cost " + std::to_string(costs[k]) + " of cell " +
-                            to_string(cells[k]) + " is above " +
-                            std::to_string(CellCosts::kMaxCost));
+      throw InvalidArgument("cost " + std::to_string(costs[k]) + " of cell " + to_string(cells[k]) +
+                            " is above " + std::to_string(CellCosts::kMaxCost));
     }
   }
   if (!impl_->weighted) {

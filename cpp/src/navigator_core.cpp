@@ -45,6 +45,7 @@ void NavigatorParams::validate() const {
   require_non_negative(inflation_margin, "inflation_margin");
   CostLayer{cost_weight, cost_scaling_factor, cost_radius}.validate();
   recovery_params().validate();
+  RefinementParams{refine_path, refine_horizon, lookahead, fine_grid_resolution}.validate();
   smoother.validate();
 }
 
@@ -146,9 +147,10 @@ struct NavigatorCore::Impl {
   std::unique_ptr<LocalPlanner> planner;
   PerceivedMap map;
   GlobalPath global;
+  RefinedPath refined;
   Recovery recovery;
   VelocitySmoother smoother;
-  std::vector<Vec2> past;  // the poses driven, for a reverse recovery to back along
+  std::vector<Vec2> past;    // the poses driven, for a reverse recovery to back along
   std::vector<Cell> raised;  // scratch: cells whose penalty the last scan raised
   Pose2 pose;
   double t{0.0};
@@ -166,9 +168,13 @@ struct NavigatorCore::Impl {
         unicycle(np.limits),
         planner(std::move(lp)),
         map(known, bounds, resolution, inflation_radius_for(np, fp), np.use_global_planner,
-            CostLayer{np.cost_weight, np.cost_scaling_factor, np.cost_radius}),
+            CostLayer{resolution <= np.fine_grid_resolution ? np.cost_weight : 0.0,
+                      np.cost_scaling_factor, np.cost_radius}),
         global(map, g, {np.waypoint_radius, np.switch_on_line_of_sight, np.line_of_sight},
                np.use_global_planner),
+        refined(fp, map.prior(),
+                RefinementParams{np.use_global_planner && np.refine_path, np.refine_horizon,
+                                 np.lookahead, np.fine_grid_resolution}),
         recovery(np.recovery_params(), fp, np.dt),
         smoother(np.smoother),
         pose(start) {}
@@ -201,6 +207,55 @@ struct NavigatorCore::Impl {
     }
   }
 
+  // The D* Lite path from the cell nearest the chair on, as cell centres [m]; its cells in `ahead`.
+  std::vector<Vec2> path_ahead(std::vector<Cell>& ahead) const {
+    const auto& path = global.path();
+    ahead.clear();
+    std::vector<Vec2> pts;
+    if (path.empty()) return pts;
+    const OccupancyGrid& g = map.prior();
+    std::size_t from = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const double d = (g.cell_center(path[k]) - pose.position()).squaredNorm();
+      if (d < best) {
+        best = d;
+        from = k;
+      }
+    }
+    for (std::size_t k = from; k < path.size(); ++k) {
+      ahead.push_back(path[k]);
+      pts.push_back(g.cell_center(path[k]));
+    }
+    return pts;
+  }
+
+  // The footprint-aware path through the D* Lite path ahead. Where the chair's outline cannot
+  // pass, the cells where no heading fits are blocked for D* Lite (true for any pose there), the
+  // global path re-planned and the refinement tried again (three rounds at most). Without a
+  // refined path the local planner follows the way-points, as without refinement.
+  void refine() {
+    if (!refined.active() || status != NavStatus::Running || global.path().empty()) return;
+    std::vector<Cell> ahead;
+    for (int round = 0; round < 3; ++round) {
+      const std::vector<Vec2> pts = path_ahead(ahead);
+      if (refined.refine(pose, pts, goal)) return;
+      if (refined.last().reason.rfind("exhausted", 0) != 0) return;
+      const std::vector<Cell> blocked = refined.impassable(ahead);
+      if (blocked.empty()) return;
+      impassable_cells += blocked.size();
+      global.learn(blocked, {}, pose);
+      replan();
+      if (status != NavStatus::Running) {
+        reason = "no path for the chair's footprint from " + where() +
+                 " to the goal: the gaps on the way are narrower than the chair";
+        return;
+      }
+    }
+  }
+
+  std::size_t impassable_cells{0};
+
   // Fold a scan taken at the current pose into the map and the plan; returns the time spent [s].
   double sense(const Scan& scan) {
     const auto t0 = Clock::now();
@@ -211,7 +266,9 @@ struct NavigatorCore::Impl {
     raised.clear();
     const std::vector<Cell> fresh = map.inflate_sensed(sensed, global.goal_cell(), &raised);
     const bool affected = global.learn(fresh, raised, pose);
+    const bool refined_blocked = refined.add_obstacles(sensed);
     if (affected) replan();
+    if (affected || refined_blocked) refine();
     return seconds_since(t0);
   }
 
@@ -245,7 +302,14 @@ struct NavigatorCore::Impl {
     t = stamp;
     // 1. The scan into the map; a re-plan when the path ahead is blocked; the next way-point.
     out.global_time = sense(scan);
-    if (status == NavStatus::Running) global.switch_waypoints(pose);
+    if (status == NavStatus::Running) {
+      global.switch_waypoints(pose);
+      if (refined.needs_refresh(pose)) {
+        const auto t1 = Clock::now();
+        refine();
+        out.global_time += seconds_since(t1);
+      }
+    }
     if (first || last_recovery == RecoveryKind::None) recovery.observe(remaining(), t);
     const bool was_first = first;
     first = false;
@@ -271,6 +335,7 @@ struct NavigatorCore::Impl {
         if (global.planning()) {
           const auto t1 = Clock::now();
           replan();
+          refine();
           out.global_time += seconds_since(t1);
         }
         recovery.end(t);
@@ -282,8 +347,11 @@ struct NavigatorCore::Impl {
     }
     Command cmd;
     Command rc;
+    // Path following: the carrot on the refined path, else the current way-point.
+    const Vec2 target =
+        params.follow_refined_path && refined.valid() ? refined.carrot(pose) : global.current();
     if (recovery.active() != RecoveryKind::None &&
-        recovery.command(pose, global.current(), past, map.perceived(), t, rc)) {
+        recovery.command(pose, target, past, map.perceived(), t, rc)) {
       // 4a. A recovery drives: its own collision checks, the chair's limits.
       kind = recovery.active();
       cmd = limited_recovery(rc);
@@ -291,8 +359,7 @@ struct NavigatorCore::Impl {
       // 4b. The local planner toward the current way-point, among the perceived obstacles;
       // the chair's limits, then the bumper.
       const auto t0 = Clock::now();
-      const Command desired =
-          planner->compute({pose, last_command}, global.current(), map.perceived());
+      const Command desired = planner->compute({pose, last_command}, target, map.perceived());
       out.local_time = seconds_since(t0);
       cmd = unicycle.limit(desired, last_command, params.dt);
       if (params.smooth_velocity)
@@ -308,7 +375,7 @@ struct NavigatorCore::Impl {
     last_command = cmd;
     out.command = cmd;
     out.recovery = kind;
-    out.waypoint = global.current();
+    out.waypoint = target;
     out.waypoint_index = global.waypoint_index();
     return out;
   }
@@ -336,6 +403,7 @@ NavigatorCore::NavigatorCore(const World& known, const Aabb2& bounds, double res
     m.status = NavStatus::NoPath;
     m.reason = "no path on the prior map from the start " + m.where() + " to the goal";
   }
+  m.refine();
 }
 
 NavigatorCore::~NavigatorCore() = default;
@@ -366,6 +434,13 @@ const std::vector<PlanRecord>& NavigatorCore::replans() const { return impl_->gl
 const std::vector<Cell>& NavigatorCore::path() const { return impl_->global.path(); }
 const std::vector<Vec2>& NavigatorCore::waypoints() const { return impl_->global.waypoints(); }
 int NavigatorCore::waypoint_index() const { return impl_->global.waypoint_index(); }
+const std::vector<Pose2>& NavigatorCore::refined_path() const {
+  static const std::vector<Pose2> kNone;
+  return impl_->refined.valid() ? impl_->refined.poses() : kNone;
+}
+std::size_t NavigatorCore::refinements() const { return impl_->refined.searches(); }
+std::size_t NavigatorCore::impassable_cells() const { return impl_->impassable_cells; }
+const std::string& NavigatorCore::refinement_reason() const { return impl_->refined.last().reason; }
 const World& NavigatorCore::perceived_world() const { return impl_->map.perceived(); }
 const OccupancyGrid& NavigatorCore::prior_grid() const { return impl_->map.prior(); }
 const OccupancyGrid& NavigatorCore::cspace_grid() const { return impl_->map.cspace(); }

@@ -164,7 +164,8 @@ std::vector<Cell> PerceivedMap::inflate_sensed(const std::vector<Cell>& sensed, 
     const std::size_t first = raised ? raised->size() : 0;
     for (const Cell& s : sensed) stamp_costs(s, raised);
     if (raised) {
-      for (std::size_t k = first; k < raised->size(); ++k) raised_mark_[raw_.index((*raised)[k])] = 0;
+      for (std::size_t k = first; k < raised->size(); ++k)
+        raised_mark_[raw_.index((*raised)[k])] = 0;
     }
   }
   for (const Cell& s : sensed) {

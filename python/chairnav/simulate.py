@@ -418,6 +418,8 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
             "recoveries": int(nav.recoveries),
             "reversals": int(nav.reversals),
             "reversed_distance": float(nav.reversed_distance),
+            "refinements": int(nav.refinements),
+            "impassable_cells": int(nav.impassable_cells),
         },
         reason=nav.reason,
         recovery=list(s["recovery"]),

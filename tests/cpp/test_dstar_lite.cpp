@@ -685,8 +685,8 @@ double weighted_dijkstra_cost(const OccupancyGrid& g, const CellCosts& costs, co
         const Cell b{a.row + dr, a.col + dc};
         const double c = step_cost(g, a, b);
         if (c <= 0.0) continue;
-        const double w = c * (1.0 + costs.weight *
-                                        (costs.cost[g.index(a)] + costs.cost[g.index(b)]) / 504.0);
+        const double w =
+            c * (1.0 + costs.weight * (costs.cost[g.index(a)] + costs.cost[g.index(b)]) / 504.0);
         if (d + w < dist[g.index(b)]) {
           dist[g.index(b)] = d + w;
           open.push({d + w, g.index(b)});
@@ -703,10 +703,10 @@ double weighted_path_cost(const OccupancyGrid& g, const CellCosts& costs,
   double sum = 0.0;
   for (std::size_t k = 1; k < path.size(); ++k) {
     const double c = step_cost(g, path[k - 1], path[k]);
-    EXPECT_GT(c, 0.0) << "illegal step " << to_string(path[k - 1]) << " -> "
-                      << to_string(path[k]);
-    sum += c * (1.0 + costs.weight *
-                          (costs.cost[g.index(path[k - 1])] + costs.cost[g.index(path[k])]) / 504.0);
+    EXPECT_GT(c, 0.0) << "illegal step " << to_string(path[k - 1]) << " -> " << to_string(path[k]);
+    sum +=
+        c * (1.0 + costs.weight *
+                       (costs.cost[g.index(path[k - 1])] + costs.cost[g.index(path[k])]) / 504.0);
   }
   return sum;
 }
@@ -840,7 +840,8 @@ TEST(WeightedDStarLite, PenaltiesKeepThePathInTheMiddleOfACorridor) {
   costs.cost.resize(g.size());
   for (int r = 0; r < 9; ++r) {
     const int d = std::min(r, 8 - r);  // 0 at the walls, 4 in the middle
-    for (int c = 0; c < 40; ++c) costs.cost[g.index({r, c})] = static_cast<std::uint8_t>(200 - 50 * d);
+    for (int c = 0; c < 40; ++c)
+      costs.cost[g.index({r, c})] = static_cast<std::uint8_t>(200 - 50 * d);
   }
   DStarLite p(g, {0, 0}, {8, 39}, costs);
   const std::vector<Cell> path = p.plan();
@@ -859,28 +860,44 @@ TEST(WeightedDStarLite, RejectsBadCostsNamingTheProblem) {
   CellCosts c;
   c.cost.assign(g.size(), 0);
   c.cost[g.index({2, 3})] = 253;
-  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}, c); }),
+  EXPECT_EQ(thrown_message([&] {
+              DStarLite(g, {0, 0}, {3, 4}, c);
+            }),
             "cost 253 of cell (2, 3) is above 252 (lethal cells are blocked cells, not costs)");
   c.cost.assign(7, 0);
-  EXPECT_EQ(thrown_message([&] { astar(g, {0, 0}, {3, 4}, c); }),
+  EXPECT_EQ(thrown_message([&] {
+              astar(g, {0, 0}, {3, 4}, c);
+            }),
             "costs has 7 values for a 4x5 grid");
   c.cost.assign(g.size(), 0);
   c.weight = std::nan("");
-  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}, c); }),
+  EXPECT_EQ(thrown_message([&] {
+              DStarLite(g, {0, 0}, {3, 4}, c);
+            }),
             "costs weight must be finite, got nan");
   c.weight = -1.0;
-  EXPECT_EQ(thrown_message([&] { DStarLite(g, {0, 0}, {3, 4}, c); }),
+  EXPECT_EQ(thrown_message([&] {
+              DStarLite(g, {0, 0}, {3, 4}, c);
+            }),
             "costs weight must be in [0, 50], got -1");
   DStarLite unweighted(g, {0, 0}, {3, 4});
-  EXPECT_EQ(thrown_message([&] { unweighted.update_costs({{1, 1}}, {3}); }),
+  EXPECT_EQ(thrown_message([&] {
+              unweighted.update_costs({{1, 1}}, {3});
+            }),
             "update_costs needs a planner built with costs");
   c.weight = 1.0;
   DStarLite p(g, {0, 0}, {3, 4}, c);
-  EXPECT_EQ(thrown_message([&] { p.update_costs({{1, 1}}, {3, 4}); }),
+  EXPECT_EQ(thrown_message([&] {
+              p.update_costs({{1, 1}}, {3, 4});
+            }),
             "costs has 2 values for 1 cells");
-  EXPECT_EQ(thrown_message([&] { p.update_costs({{1, 9}}, {3}); }),
+  EXPECT_EQ(thrown_message([&] {
+              p.update_costs({{1, 9}}, {3});
+            }),
             "cell (1, 9) is outside the 4x5 grid");
-  EXPECT_EQ(thrown_message([&] { p.update_costs({{1, 1}}, {255}); }),
+  EXPECT_EQ(thrown_message([&] {
+              p.update_costs({{1, 1}}, {255});
+            }),
             "cost 255 of cell (1, 1) is above 252");
   EXPECT_EQ(p.costs().cost[g.index({1, 1})], 0);
 }

@@ -18,6 +18,7 @@
 #include "chairnav/kinematics.hpp"
 #include "chairnav/local_planner.hpp"
 #include "chairnav/recovery.hpp"
+#include "chairnav/refined_path.hpp"
 #include "chairnav/sensor.hpp"
 #include "chairnav/velocity_smoother.hpp"
 #include "chairnav/world.hpp"
@@ -72,11 +73,26 @@ struct NavigatorParams {
   double inflation_margin{0.02};  ///< added to the half width by the automatic radius [m]
   bool line_of_sight{true};       ///< way-points skip turning points in line of sight
   /// Costs beyond the lethal c-space for D* Lite (CostLayer, Nav2's inflation layer): the plan
-  /// keeps to the middle of corridors and doors where there is room. Chosen on generated worlds
-  /// (benchmarks/bench_suites.py), not on the shipped scenarios. cost_weight 0 turns them off.
+  /// keeps to the middle of corridors and doors where there is room. cost_weight 0 turns them
+  /// off. Applied only on grids of at most fine_grid_resolution: on the paper's 1 m cells every
+  /// cell next to an obstacle is already 0.5 m from it and the costs would only push the path a
+  /// whole cell out (paper-case1: 8.6 % longer for PSO when tried).
   double cost_weight{1.0};
   double cost_scaling_factor{3.0};  ///< [1/m]
   double cost_radius{1.0};          ///< costs end this far beyond inflation_radius [m]
+  /// Footprint-aware refinement (refined_path.hpp): a Hybrid-A* search for the chair's outline
+  /// through the next refine_horizon of the D* Lite path, re-run as the chair nears its end,
+  /// leaves it or the sensor blocks it. Where the outline cannot pass, the cells where no heading
+  /// fits are blocked for D* Lite and the global path goes around. With follow_refined_path the
+  /// local planner steers to a carrot `lookahead` along the refined path instead of the
+  /// way-points: off by default, because on generated worlds the local planners (which do not
+  /// track a path closely) arrived less often with it (see the README's generated-world table).
+  /// Only on grids of at most fine_grid_resolution.
+  bool refine_path{true};
+  bool follow_refined_path{false};
+  double refine_horizon{7.0};        ///< [m]
+  double lookahead{0.8};             ///< [m]
+  double fine_grid_resolution{0.1};  ///< [m/cell] costs and refinement only on grids this fine
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an
@@ -182,6 +198,13 @@ class NavigatorCore {
   const std::vector<Cell>& path() const;
   const std::vector<Vec2>& waypoints() const;
   int waypoint_index() const;
+  /// The refined (footprint-aware) path being followed, axle poses [m, rad]; empty when none.
+  const std::vector<Pose2>& refined_path() const;
+  /// Footprint searches run so far, and cells the refinement blocked for D* Lite.
+  std::size_t refinements() const;
+  std::size_t impassable_cells() const;
+  /// Why the last footprint search found nothing ("" when it found a path).
+  const std::string& refinement_reason() const;
   const World& perceived_world() const;
   const OccupancyGrid& prior_grid() const;
   const OccupancyGrid& cspace_grid() const;

@@ -37,8 +37,8 @@ class PerceivedMap {
   /// The prior map of `world`'s known obstacles over `bounds` [m] at `resolution` [m/cell];
   /// `radius` [m] is the c-space inflation. With `plan` false no c-space is built (the
   /// navigator without a global planner): the c-space is then the raw map.
-  PerceivedMap(const World& world, const Aabb2& bounds, double resolution, double radius,
-               bool plan, const CostLayer& costs = {});
+  PerceivedMap(const World& world, const Aabb2& bounds, double resolution, double radius, bool plan,
+               const CostLayer& costs = {});
 
   const OccupancyGrid& prior() const { return raw_; }
   const OccupancyGrid& cspace() const { return cspace_; }
@@ -85,7 +85,7 @@ class PerceivedMap {
   std::vector<CostOffset> cost_kernel_;  // offsets within r + radius, with their penalty
   std::vector<std::uint8_t> costs_;
   std::vector<std::uint8_t> raised_mark_;  // scratch: cell already in `raised`
-  std::vector<std::uint8_t> sensed_;         // per cell: a beam hit it, the prior map was free
+  std::vector<std::uint8_t> sensed_;       // per cell: a beam hit it, the prior map was free
   std::vector<Cell> sensed_list_;
 };
 

@@ -12,7 +12,14 @@ vectorised over particles x obstacles). Its fitness is checked against the C++ o
 A second numpy variant first drops the obstacles that provably cannot be the nearest one (an
 exact filter a careful Python user could add); it is reported beside the baseline.
 
-Run:  PYTHONPATH=build/<name>/stage python benchmarks/bench_control_step.py [--quick]
+The "plain Eq. (10)" mode (issue #12) is the textbook workload: a point robot, Eq. (8) one Euler
+period, alpha3 / rho unsaturated to the nearest box, 100 particles x 30 iterations, no arc check,
+no warm start, against a plain vectorised numpy PSO (no prefilter). chairnav runs it as
+``cn.PsoParams.paper()`` with a 1 um disc (``Footprint.circle`` wants a positive radius; the numpy
+side subtracts the same radius, so both compute the same Eq. (10)), on both clearance backends.
+Both fitness functions are compared on random commands, and both swarms' best fitness per state.
+
+Run:  PYTHONPATH=build/<name>/stage python benchmarks/bench_control_step.py [--quick] [--plain]
 """
 
 from __future__ import annotations
@@ -22,12 +29,12 @@ import math
 import statistics
 import time
 
-import numpy as np
-
 import chairnav as cn
+import numpy as np
 
 COUNTS = (10, 100, 1000)
 RADIUS = 0.4  # circular footprint [m]
+POINT = 1e-6  # the "point robot" of the plain Eq. (10) mode: a 1 um disc [m]
 
 
 def make_scene(n: int, seed: int):
@@ -61,8 +68,9 @@ def make_states(count: int, seed: int):
 class NumpyPso:
     """The paper preset's PSO for a disc footprint, vectorised with numpy."""
 
-    def __init__(self, params, boxes, prefilter: bool = False, seed: int = 0):
+    def __init__(self, params, boxes, prefilter: bool = False, seed: int = 0, radius=RADIUS):
         self.p = params
+        self.radius = radius
         self.centres, self.halves, self.angles = boxes
         self.cos, self.sin = np.cos(self.angles), np.sin(self.angles)
         self.prefilter = prefilter
@@ -85,7 +93,7 @@ class NumpyPso:
         x = pose.x + v * math.cos(pose.theta) * p.dt  # Eq. (8)
         y = pose.y + v * math.sin(pose.theta) * p.dt
         d_f = (x - waypoint[0]) ** 2 + (y - waypoint[1]) ** 2  # Eq. (9)
-        rho = self._point_box(x, y, idx).min(axis=1) - RADIUS
+        rho = self._point_box(x, y, idx).min(axis=1) - self.radius
         with np.errstate(divide="ignore"):
             f = p.alpha1 * d_f + p.alpha2 * np.abs(w * p.dt) + p.alpha3 / rho  # Eq. (10)
         f[rho <= 0.0] = np.inf
@@ -138,11 +146,11 @@ def time_steps(step, states, repeats: int):
     return mean, max(statistics.median(ts) for ts in per_state)
 
 
-def check_numpy_matches_cpp(world, boxes):
+def check_numpy_matches_cpp(world, boxes, radius=RADIUS, params=None):
     """The numpy fitness equals PsoPlanner.evaluate for the paper preset (disc)."""
-    params = cn.PsoParams.paper()
-    planner = cn.PsoPlanner(params, footprint=cn.Footprint.circle(RADIUS))
-    ref = NumpyPso(params, boxes)
+    params = cn.PsoParams.paper() if params is None else params
+    planner = cn.PsoPlanner(params, footprint=cn.Footprint.circle(radius))
+    ref = NumpyPso(params, boxes, radius=radius)
     rng = np.random.default_rng(5)
     worst = 0.0
     for pose, waypoint, _ in make_states(5, 11):
@@ -157,12 +165,98 @@ def check_numpy_matches_cpp(world, boxes):
     return worst
 
 
+def run_plain(scenes, states, quick: bool) -> list[tuple[str, bool]]:
+    """The plain Eq. (10) mode: numpy and chairnav side by side; returns the targets."""
+    paper = cn.PsoParams.paper()
+    point = cn.Footprint.circle(POINT)
+    backends = (("analytic", cn.PsoParams.paper()), ("fcl", cn.PsoParams.paper()))
+    backends[0][1].clearance_backend = "analytic"
+    backends[1][1].clearance_backend = "fcl"
+    print("Plain Eq. (10): point robot, one Euler period, alpha3 / rho unsaturated to the nearest")
+    print("box, 100 particles x 30 iterations, no arc check, no warm start.")
+    print(f"PsoParams.paper() uses the {paper.clearance_backend} backend by default.\n")
+    for n in COUNTS:
+        for name, params in backends:
+            worst = check_numpy_matches_cpp(*scenes[n], radius=POINT, params=params)
+            print(
+                f"  numpy fitness vs C++ evaluate ({name}), {n} boxes: max rel. diff. {worst:.1e}"
+            )
+    rows = {}  # (label, n) -> (us per step, mean best fitness)
+    for n in COUNTS:
+        world, boxes = scenes[n]
+        runners = {}  # label -> (step(state) -> best fitness, repeats)
+        for name, params in backends:
+            planner = cn.PsoPlanner(params, footprint=point)
+
+            def step(s, planner=planner, world=world):
+                planner.compute(s[0], s[1], world)
+                return planner.diagnostics.fitness
+
+            runners[f"C++ {name}"] = (step, 3 if quick else 10)
+        ref = NumpyPso(paper, boxes, radius=POINT)
+        runners["numpy"] = (lambda s, ref=ref: ref.compute(s[0], s[1])[1], 1 if quick else 2)
+        for step, _ in runners.values():
+            step(states[0])  # warm-up
+        # Interleaved (every runner on a state, then the next state), so a change in the load of
+        # the machine during the run weighs on all of them alike.
+        times = {label: [] for label in runners}
+        best = {label: [] for label in runners}
+        for r in range(max(reps for _, reps in runners.values())):
+            for s in states:
+                for label, (step, reps) in runners.items():
+                    if r >= reps:
+                        continue
+                    t0 = time.perf_counter()
+                    f = step(s)
+                    times[label].append(time.perf_counter() - t0)
+                    best[label].append(f)
+        for label in runners:
+            rows[(label, n)] = (1e6 * statistics.fmean(times[label]), statistics.fmean(best[label]))
+    print(f"\n{'plain Eq. (10)':<22}" + "".join(f" {str(n) + ' boxes':>24}" for n in COUNTS))
+    print(f"{'':<22}" + "".join(f" {'us/step':>10}{'best f':>14}" for _ in COUNTS))
+    for label in ("numpy", "C++ analytic", "C++ fcl"):
+        cells = "".join(
+            f" {rows[(label, n)][0]:>10.0f}{rows[(label, n)][1]:>14.6f}" for n in COUNTS
+        )
+        print(f"{label:<22}{cells}")
+    print("\nRatios measured in this run (numpy / C++, plain Eq. (10)):")
+    for n in COUNTS:
+        base = rows[("numpy", n)][0]
+        a, f = base / rows[("C++ analytic", n)][0], base / rows[("C++ fcl", n)][0]
+        print(f"  {n:>4} boxes: {a:7.1f}x analytic backend, {f:7.1f}x fcl backend")
+    targets = []
+    for n, want in ((100, 10), (1000, 100)):
+        for name, _ in backends:
+            ratio = rows[("numpy", n)][0] / rows[(f"C++ {name}", n)][0]
+            targets.append(
+                (
+                    (
+                        f"plain Eq. (10), {name}: C++ step >= {want}x faster than numpy at {n} boxes"
+                        f" ({ratio:.0f}x)"
+                    ),
+                    ratio >= want,
+                )
+            )
+    return targets
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="fewer states and repeats")
+    ap.add_argument("--plain", action="store_true", help="only the plain Eq. (10) mode")
     args = ap.parse_args()
     n_states = 5 if args.quick else 10
     states = make_states(n_states, seed=1)
+    scenes = {n: make_scene(n, seed=n) for n in COUNTS}
+    print(f"chairnav {cn.__version__}: one control step, 100 particles x 30 iterations for PSO;")
+    print(f"{len(states)} random states per scene; boxes in a 30 m square around the chair.\n")
+    plain_targets = run_plain(scenes, states, args.quick)
+    if args.plain:
+        print("\nTargets:")
+        for text, ok in plain_targets:
+            print(f"  [{'met' if ok else 'MISSED'}] {text}")
+        return
+    print()
     disc, rect = cn.Footprint.circle(RADIUS), cn.Footprint.rectangle()
     paper, default = cn.PsoParams.paper(), cn.PsoParams()
     fcl = cn.PsoParams(clearance_backend="fcl")
@@ -173,14 +267,14 @@ def main() -> None:
         ("C++ PSO default", "rect", lambda: cn.PsoPlanner(default, footprint=rect)),
         ("C++ PSO default, FCL backend", "disc", lambda: cn.PsoPlanner(fcl, footprint=disc)),
         ("C++ PSO default, FCL backend", "rect", lambda: cn.PsoPlanner(fcl, footprint=rect)),
-        ("C++ potential field", "rect",
-         lambda: cn.PotentialFieldPlanner(cn.PotentialFieldParams(), footprint=rect)),
+        (
+            "C++ potential field",
+            "rect",
+            lambda: cn.PotentialFieldPlanner(cn.PotentialFieldParams(), footprint=rect),
+        ),
         ("C++ DWA", "rect", lambda: cn.DwaPlanner(cn.DwaParams(), footprint=rect)),
     ]
     results = {}  # (label, footprint, n) -> (us per step, us per evaluation)
-    scenes = {n: make_scene(n, seed=n) for n in COUNTS}
-    print(f"chairnav {cn.__version__}: one control step, 100 particles x 30 iterations for PSO;")
-    print(f"{len(states)} random states per scene; boxes in a 30 m square around the chair.\n")
     for n in COUNTS:
         worst = check_numpy_matches_cpp(*scenes[n])
         print(f"numpy fitness vs C++ PsoPlanner.evaluate, {n} boxes: max rel. diff. {worst:.1e}")
@@ -192,7 +286,7 @@ def main() -> None:
             planner.compute(states[0][0], states[0][1], world, last_command=states[0][2])  # warm-up
             evals = []
 
-            def step(s, planner=planner, evals=evals):
+            def step(s, planner=planner, evals=evals, world=world):
                 planner.compute(s[0], s[1], world, last_command=s[2])
                 evals.append(planner.diagnostics.evaluations)
 
@@ -236,15 +330,23 @@ def main() -> None:
         smart = results[("numpy PSO + exact prefilter", "disc", n)][0] / cpp[n]
         print(f"  {n:>4} boxes: {base:7.1f}x vs the numpy baseline, {smart:6.1f}x vs numpy+filter")
     targets = [
-        ("disc: C++ step >= 10x faster than numpy at 100 boxes",
-         results[("numpy PSO paper preset", "disc", 100)][0] / cpp[100] >= 10),
-        ("disc: C++ step >= 100x faster than numpy at 1000 boxes",
-         results[("numpy PSO paper preset", "disc", 1000)][0] / cpp[1000] >= 100),
-        ("rect (paper preset): step < 5 ms at 1000 boxes",
-         results[("C++ PSO paper preset", "rect", 1000)][0] < 5000),
-        ("rect (default): step < 5 ms at 1000 boxes",
-         results[("C++ PSO default", "rect", 1000)][0] < 5000),
-    ]
+        (
+            "disc: C++ step >= 10x faster than numpy at 100 boxes",
+            results[("numpy PSO paper preset", "disc", 100)][0] / cpp[100] >= 10,
+        ),
+        (
+            "disc: C++ step >= 100x faster than numpy at 1000 boxes",
+            results[("numpy PSO paper preset", "disc", 1000)][0] / cpp[1000] >= 100,
+        ),
+        (
+            "rect (paper preset): step < 5 ms at 1000 boxes",
+            results[("C++ PSO paper preset", "rect", 1000)][0] < 5000,
+        ),
+        (
+            "rect (default): step < 5 ms at 1000 boxes",
+            results[("C++ PSO default", "rect", 1000)][0] < 5000,
+        ),
+    ] + plain_targets
     print("\nTargets:")
     for text, ok in targets:
         print(f"  [{'met' if ok else 'MISSED'}] {text}")

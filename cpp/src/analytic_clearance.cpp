@@ -54,8 +54,12 @@ class AnalyticClearance final : public ClearanceSource {
     shapes.reserve(256);
     vertices.reserve(1024);
     normals.reserve(1024);
+    near.reserve(256);
+    distances.reserve(256);
   }
   void gather(const World& world, const Aabb2& region, const Vec2& anchor) override;
+  void gather_near(const World& world, const Aabb2& region, const Pose2& pose,
+                   double reach) override;
   std::size_t gathered() const override { return shapes.size(); }
   int index(std::size_t k) const override { return shapes[k].index; }
   double clearance(const Pose2& pose, double cap) const override;
@@ -81,6 +85,19 @@ class AnalyticClearance final : public ClearanceSource {
   std::vector<Shape> shapes;
   std::vector<Vec2> vertices;  // CCW
   std::vector<Vec2> normals;   // normals[i]: outward unit normal of edge vertices[i] -> [i + 1]
+  // Scratch of gather_near(), kept for its capacity: the obstacles pass 1 keeps (a lower bound of
+  // the distance, the world index) and the exact distances of the shapes pass 2 builds.
+  struct Near {
+    double lower;
+    int index;
+  };
+  std::vector<Near> near;
+  std::vector<double> distances;
+
+  // Appends the obstacle as a Shape (and its vertices / normals to the pools).
+  void append_shape(const Obstacle& o, int index);
+  // Nearest to the anchor first (by key; ties by world index).
+  void sort_shapes();
 
   // Footprint geometry at one pose.
   struct Frame {
@@ -189,47 +206,110 @@ class AnalyticClearance final : public ClearanceSource {
   }
 };
 
-void AnalyticClearance::gather(const World& world, const Aabb2& region, const Vec2& anchor) {
-  AnalyticClearance& m = *this;
-  m.anchor = anchor;
-  m.shapes.clear();
-  m.vertices.clear();
-  m.normals.clear();
+void AnalyticClearance::append_shape(const Obstacle& o, int index) {
+  Shape s;
+  s.type = o.shape;
+  s.c = o.center;
+  s.index = index;
+  if (o.shape == Obstacle::Shape::Circle) {
+    s.radius = o.radius;
+    s.bound = o.radius;
+  } else {
+    if (o.shape == Obstacle::Shape::Box) {
+      s.ca = std::cos(o.angle);
+      s.sa = std::sin(o.angle);
+      s.hx = 0.5 * o.size.x();
+      s.hy = 0.5 * o.size.y();
+    }
+    s.vbegin = static_cast<int>(vertices.size());
+    s.vcount = static_cast<int>(o.vertices.size());
+    const std::size_t nv = o.vertices.size();
+    for (std::size_t k = 0; k < nv; ++k) {
+      const Vec2& a = o.vertices[k];
+      const Vec2 e = o.vertices[(k + 1) % nv] - a;
+      vertices.push_back(a);
+      normals.push_back(Vec2(e.y(), -e.x()).normalized());  // CCW: right-hand normal is outward
+      s.bound = std::max(s.bound, (a - o.center).norm());
+    }
+  }
+  s.key = (s.c - anchor).norm() - s.bound;
+  shapes.push_back(s);
+}
+
+void AnalyticClearance::sort_shapes() {
+  std::sort(shapes.begin(), shapes.end(), [](const Shape& a, const Shape& b) {
+    return a.key < b.key || (a.key == b.key && a.index < b.index);
+  });
+}
+
+void AnalyticClearance::gather(const World& world, const Aabb2& region, const Vec2& origin) {
+  anchor = origin;
+  shapes.clear();
+  vertices.clear();
+  normals.clear();
   const auto& obstacles = world.obstacles();
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    if (region.overlaps(obstacles[i].aabb)) append_shape(obstacles[i], static_cast<int>(i));
+  }
+  sort_shapes();
+}
+
+void AnalyticClearance::gather_near(const World& world, const Aabb2& region, const Pose2& pose,
+                                    double reach) {
+  anchor = pose.position();
+  shapes.clear();
+  vertices.clear();
+  normals.clear();
+  near.clear();
+  const bool disc = footprint_.shape() == Footprint::Shape::Circle;
+  const Vec2 fc = disc && footprint_.offset() == 0.0 ? pose.position() : footprint_.center(pose);
+  // The footprint lies inside the disc of radius `outer` about fc and holds the one of radius
+  // `inner`; every obstacle holds its centre and lies inside its bounding disc. So the distance
+  // to obstacle j lies in [|c_j - fc| - bound_j - outer, |c_j - fc| - inner] (signed too).
+  const double outer = disc ? footprint_.radius() : footprint_.circumradius();
+  const double inner =
+      disc ? footprint_.radius() : 0.5 * std::min(footprint_.length(), footprint_.width());
+  // Room for rounding in the distances and the reach (far above it; more only keeps more).
+  const double slack = 1e-6 + 1e-12 * (std::abs(fc.x()) + std::abs(fc.y()) + reach);
+  // Pass 1, no trigonometry: an upper bound of d0, and the obstacles whose lower bound is within
+  // it + 2 reach (the bound only falls, so this keeps a superset of what passes at the end).
+  const auto& obstacles = world.obstacles();
+  double upper = kInf;
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const Obstacle& o = obstacles[i];
     if (!region.overlaps(o.aabb)) continue;
-    Shape s;
-    s.type = o.shape;
-    s.c = o.center;
-    s.index = static_cast<int>(i);
-    if (o.shape == Obstacle::Shape::Circle) {
-      s.radius = o.radius;
-      s.bound = o.radius;
-    } else {
-      if (o.shape == Obstacle::Shape::Box) {
-        s.ca = std::cos(o.angle);
-        s.sa = std::sin(o.angle);
-        s.hx = 0.5 * o.size.x();
-        s.hy = 0.5 * o.size.y();
-      }
-      s.vbegin = static_cast<int>(m.vertices.size());
-      s.vcount = static_cast<int>(o.vertices.size());
-      const std::size_t nv = o.vertices.size();
-      for (std::size_t k = 0; k < nv; ++k) {
-        const Vec2& a = o.vertices[k];
-        const Vec2 e = o.vertices[(k + 1) % nv] - a;
-        m.vertices.push_back(a);
-        m.normals.push_back(Vec2(e.y(), -e.x()).normalized());  // CCW: right-hand normal is outward
-        s.bound = std::max(s.bound, (a - o.center).norm());
-      }
+    double bound = o.radius;
+    if (o.shape == Obstacle::Shape::Box) {
+      bound = 0.5 * o.size.norm();
+    } else if (o.shape == Obstacle::Shape::Polygon) {
+      for (const Vec2& v : o.vertices) bound = std::max(bound, (v - o.center).norm());
     }
-    s.key = (s.c - anchor).norm() - s.bound;
-    m.shapes.push_back(s);
+    const double d = (o.center - fc).norm();
+    upper = std::min(upper, d - inner);
+    const double lower = d - bound - outer;
+    if (lower <= upper + 2.0 * reach + slack) near.push_back({lower, static_cast<int>(i)});
   }
-  std::sort(m.shapes.begin(), m.shapes.end(), [](const Shape& a, const Shape& b) {
-    return a.key < b.key || (a.key == b.key && a.index < b.index);
-  });
+  // Pass 2: the exact distances of those, and d0.
+  const double limit = upper + 2.0 * reach + slack;
+  distances.clear();
+  const Frame f = disc ? Frame{} : frame(footprint_, pose);
+  double d0 = kInf;
+  for (const Near& n : near) {
+    if (n.lower > limit) continue;
+    append_shape(obstacles[n.index], n.index);
+    const Shape& s = shapes.back();
+    const double d = disc ? point_distance(s, fc) - footprint_.radius() : rect_distance(f, s, kInf);
+    distances.push_back(d);
+    d0 = std::min(d0, d);
+  }
+  // Pass 3: keep those within d0 + 2 reach (the vertex pools keep the others' unused entries).
+  const double keep = d0 + 2.0 * reach + slack;
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < shapes.size(); ++k) {
+    if (distances[k] <= keep) shapes[kept++] = shapes[k];
+  }
+  shapes.resize(kept);
+  sort_shapes();
 }
 
 double AnalyticClearance::clearance(const Pose2& pose, double cap) const {

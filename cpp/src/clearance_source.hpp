@@ -17,6 +17,15 @@ class ClearanceSource {
   virtual ~ClearanceSource() = default;
   /// Selects the obstacles whose bounding box overlaps `region` [m], ordered by `anchor` [m].
   virtual void gather(const World& world, const Aabb2& region, const Vec2& anchor) = 0;
+  /// Selects, of the obstacles whose bounding box overlaps `region` [m], at least those that can
+  /// be the nearest one to the footprint at a pose none of whose footprint points lies farther
+  /// than `reach` [m] from where it is at `pose`: the obstacles within d0 + 2 reach of the
+  /// footprint at `pose`, d0 the nearest one's distance (the distance to an obstacle changes by
+  /// at most `reach` between the two poses, so a farther one stays farther than the nearest one
+  /// at `pose` then is). `region` is centred on `pose`'s position, which orders them. For every
+  /// such pose, clearance() then returns what it would after gather(world, region, position).
+  virtual void gather_near(const World& world, const Aabb2& region, const Pose2& pose,
+                           double reach) = 0;
   virtual std::size_t gathered() const = 0;
   /// World index of the k-th gathered obstacle (k < gathered()).
   virtual int index(std::size_t k) const = 0;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "chairnav/errors.hpp"
+#include "clearance_source.hpp"
 #include "planner_support.hpp"
 
 namespace chairnav {
@@ -62,8 +63,15 @@ void PsoParams::validate() const {
 PsoPlanner::PsoPlanner(const PsoParams& params, const Footprint& footprint)
     : params_(detail::validated(params)),
       unicycle_(params.limits),
-      clearance_(footprint, params.clearance_backend),
+      clearance_(footprint, params.clearance_backend),  // checks the backend
+      near_(params.clearance_backend == ClearanceBackend::Analytic
+                ? make_analytic_clearance(footprint)
+                : make_fcl_clearance(footprint)),
       swarm_(2, params.swarm) {}
+
+PsoPlanner::~PsoPlanner() = default;
+PsoPlanner::PsoPlanner(PsoPlanner&&) noexcept = default;
+PsoPlanner& PsoPlanner::operator=(PsoPlanner&&) noexcept = default;
 
 void PsoPlanner::reset() { swarm_.reseed(params_.swarm.seed); }
 
@@ -84,30 +92,70 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   // The braking fallback may leave the comfort window, never the acceleration window, so the
   // reach uses the latter.
   const CommandWindow hard = CommandWindow::around(params_.limits, state.last_command, params_.dt);
-  const double reach = std::max(window_.v_max, hard.v_max) * prediction_time() +
-                       clearance_.footprint().bounding_radius() + params_.influence_distance +
-                       params_.safety_margin;
-  clearance_.gather(world, square_region(pose_.position(), reach), pose_.position());
-  start_clearance_ = clearance_.clearance(pose_);
+  const Footprint& fp = clearance_.footprint();
+  const double T = prediction_time();
+  const double v_reach = std::max(window_.v_max, hard.v_max);
+  const double reach =
+      v_reach * T + fp.bounding_radius() + params_.influence_distance + params_.safety_margin;
+  const Aabb2 region = square_region(pose_.position(), reach);
+  // How far a footprint point can move within the horizon for a command of either window:
+  // the reference point by at most v T (Euler steps or the arc's chord), a body point at b
+  // by 2 |sin(dtheta / 2)| |b| <= min(|w| T, 2) |b| more from the turn; a disc only by its
+  // centre. With the region smaller than 2 R plus the footprint nothing can be pruned.
+  const double w_reach = std::max({std::abs(window_.w_min), std::abs(window_.w_max),
+                                   std::abs(hard.w_min), std::abs(hard.w_max)});
+  const double arm =
+      fp.shape() == Footprint::Shape::Circle ? std::abs(fp.offset()) : fp.bounding_radius();
+  const double R = v_reach * T + std::min(w_reach * T, 2.0) * arm;
+  pruned_ = 2.0 * R + fp.bounding_radius() < reach;
+  if (pruned_) near_->gather_near(world, region, pose_, R);
+  // The arc check queries the full set (its poses are in reach too, but it is not ours).
+  if (!pruned_ || params_.check_arc) clearance_.gather(world, region, pose_.position());
+  start_clearance_ = clearance_at(pose_, kInf);
   margin_ = detail::effective_margin(params_.safety_margin, start_clearance_);
+  cos0_ = std::cos(pose_.theta);
+  sin0_ = std::sin(pose_.theta);
 }
 
 PsoCandidate PsoPlanner::evaluate(const Command& command) const {
+  require_finite(command.v, "v");
+  require_finite(command.w, "w");
   return evaluate_below(command, kInf);
+}
+
+double PsoPlanner::clearance_at(const Pose2& pose, double cap) const {
+  return pruned_ ? near_->clearance(pose, cap) : clearance_.clearance(pose, cap);
+}
+
+Pose2 PsoPlanner::predict(double v, double w) const {
+  // Eq. (8): the pose after the horizon, the command held constant. The arithmetic of
+  // Unicycle::step_euler and step_exact, operation for operation (the same bits), without their
+  // argument checks (prepare() checked the pose, the commands are finite) and with the start
+  // heading's cosine and sine computed once per step instead of once per particle.
+  const double dt = params_.dt;
+  if (params_.integration == Integration::Euler) {
+    Pose2 p(pose_.x + v * cos0_ * dt, pose_.y + v * sin0_ * dt, wrap_angle(pose_.theta + w * dt));
+    for (int k = 1; k < params_.horizon_steps; ++k) p = Unicycle::step_euler(p, v, w, dt);
+    return p;
+  }
+  const double T = prediction_time();
+  const double dtheta = w * T;
+  if (std::abs(dtheta) < 1e-9) {
+    const double mid = pose_.theta + 0.5 * dtheta;
+    return {pose_.x + v * T * std::cos(mid), pose_.y + v * T * std::sin(mid),
+            wrap_angle(pose_.theta + dtheta)};
+  }
+  const double r = v / w;
+  const double th1 = pose_.theta + dtheta;
+  return {pose_.x + r * (std::sin(th1) - sin0_), pose_.y - r * (std::cos(th1) - cos0_),
+          wrap_angle(th1)};
 }
 
 PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) const {
   PsoCandidate c;
   const double v = command.v, w = command.w;
   const double T = prediction_time();
-  // Eq. (8): the predicted pose after the horizon, the command held constant.
-  if (params_.integration == Integration::Euler) {
-    Pose2 p = pose_;
-    for (int k = 0; k < params_.horizon_steps; ++k) p = Unicycle::step_euler(p, v, w, params_.dt);
-    c.predicted = p;
-  } else {
-    c.predicted = Unicycle::step_exact(pose_, v, w, T);
-  }
+  c.predicted = predict(v, w);
   // Eq. (9).
   const double dx = c.predicted.x - waypoint_.x(), dy = c.predicted.y - waypoint_.y();
   c.distance_term = params_.alpha1 * (dx * dx + dy * dy);
@@ -127,7 +175,7 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   // rho: the footprint's clearance at the predicted pose. Only obstacles within the influence
   // distance matter when the term is saturated.
   const bool saturated = std::isfinite(params_.influence_distance);
-  c.clearance = clearance_.clearance(c.predicted, saturated ? params_.influence_distance : kInf);
+  c.clearance = clearance_at(c.predicted, saturated ? params_.influence_distance : kInf);
   if (c.clearance <= margin_) {
     c.collision = true;
     c.fitness = kInf;
@@ -191,7 +239,7 @@ Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, con
   diagnostics_ = PlannerDiagnostics{};
   diagnostics_.iterations = r.iterations;
   diagnostics_.evaluations = r.evaluations;
-  diagnostics_.gathered = static_cast<int>(clearance_.gathered());
+  diagnostics_.gathered = static_cast<int>(pruned_ ? near_->gathered() : clearance_.gathered());
   diagnostics_.feasible = std::isfinite(r.fitness);
   if (!diagnostics_.feasible) {
     // Nothing safe inside the (comfort) window: stop as hard as the chair allows.

@@ -9,7 +9,11 @@
 #include <vector>
 
 #include "chairnav/errors.hpp"
+#include "chairnav/kinematics.hpp"
+#include "chairnav/local_planner.hpp"
 #include "chairnav/pso.hpp"
+#include "chairnav/pso_planner.hpp"
+#include "chairnav/world.hpp"
 #include "test_support.hpp"
 
 // Counts heap allocations so a test can check that minimize() allocates nothing.
@@ -27,6 +31,41 @@ double sphere(const double* x, int n, const double* centre) {
   double s = 0.0;
   for (int i = 0; i < n; ++i) s += (x[i] - centre[i]) * (x[i] - centre[i]);
   return s;
+}
+
+// Boxes (most), discs and triangles in a square of half-width `half` [m], none nearer than
+// `free_radius` [m] to the origin, where the chair stands.
+World random_field(std::mt19937& rng, int n, double half, double free_radius) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::uniform_real_distribution<double> pos(-half, half), size(0.1, 0.5), angle(-kPi, kPi),
+      kind(0.0, 1.0);
+  World w;
+  while (static_cast<int>(w.size()) < n) {
+    const Vec2 c(pos(rng), pos(rng));
+    if (c.norm() < free_radius) continue;
+    const double k = kind(rng);
+    if (k < 0.7) {
+      w.add_box(c, {size(rng), size(rng)}, angle(rng));
+    } else if (k < 0.85) {
+      w.add_circle(c, 0.5 * size(rng));
+    } else {
+      const double r = size(rng), a = angle(rng);
+      w.add_polygon({c + r * Vec2(std::cos(a), std::sin(a)),
+                     c + r * Vec2(std::cos(a + 2.2), std::sin(a + 2.2)),
+                     c + r * Vec2(std::cos(a + 4.1), std::sin(a + 4.1))});
+    }
+  }
+  return w;
+}
+
+// Eq. (8) by Unicycle, the reference the planner's own prediction must match bit for bit.
+Pose2 reference_prediction(const PsoParams& p, const Pose2& start, double v, double w) {
+  if (p.integration == Integration::ExactArc) {
+    return Unicycle::step_exact(start, v, w, p.dt * p.horizon_steps);
+  }
+  Pose2 q = start;
+  for (int k = 0; k < p.horizon_steps; ++k) q = Unicycle::step_euler(q, v, w, p.dt);
+  return q;
 }
 
 // Rosenbrock's banana: minimum 0 at (1, 1).
@@ -347,4 +386,135 @@ TEST(AllocationCounter, CountsHeapAllocations) {
   volatile double sink = v[999];
   (void)sink;
   EXPECT_GE(g_allocations.load() - before, 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// PsoPlanner's pruned obstacle set (the obstacles within d0 + 2 reach) against brute force.
+
+TEST(PsoPlanner, PrunedFitnessEqualsTheBruteForceOneBitForBit) {
+  // Many seeded random fields; every footprint, both backends, the paper's step and a long exact
+  // arc with a large influence distance and the arc check (the pruned set beside the full one).
+  // Every scored command's clearance must be the very number of a scan over every obstacle.
+  PsoParams arc = PsoParams::paper();
+  arc.horizon_steps = 8;
+  arc.integration = Integration::ExactArc;
+  arc.influence_distance = 1000.0;
+  arc.check_arc = true;
+  arc.bearing_weight = 1.0;
+  arc.safety_margin = 0.05;
+  arc.limits.max_linear_acceleration = 2.0;
+  arc.limits.max_angular_acceleration = 4.0;
+  const Footprint footprints[] = {Footprint::circle(1e-6), Footprint::circle(0.4),
+                                  Footprint::rectangle()};
+  const int counts[] = {0, 1, 4, 30, 120, 400};
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int cases = 0, pruned = 0;
+  for (int field = 0; field < 24; ++field) {
+    const int n = counts[field % 6];
+    const World world = random_field(rng, n, 4.0 + 0.05 * n, 1.0);
+    for (const ClearanceBackend backend : {ClearanceBackend::Analytic, ClearanceBackend::Fcl}) {
+      for (PsoParams params : {PsoParams::paper(), arc}) {
+        params.clearance_backend = backend;
+        for (const Footprint& fp : footprints) {
+          PsoPlanner planner(params, fp);
+          LocalClearance all(fp, backend);
+          const Pose2 pose(0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5), 6.0 * (u(rng) - 0.5));
+          all.gather(world, square_region(pose.position(), kInf), pose.position());
+          const PlannerState state{pose, {0.8 * u(rng), 3.0 * (u(rng) - 0.5)}};
+          const Vec2 waypoint(6.0 * (u(rng) - 0.5), 6.0 * (u(rng) - 0.5));
+          planner.prepare(state, waypoint, world);
+          const bool saturated = std::isfinite(params.influence_distance);
+          // Commands across the acceleration window (it holds the comfort window).
+          const CommandWindow hard =
+              CommandWindow::around(params.limits, state.last_command, params.dt);
+          for (int k = 0; k < 60; ++k) {
+            const Command c{hard.v_min + (hard.v_max - hard.v_min) * u(rng),
+                            hard.w_min + (hard.w_max - hard.w_min) * u(rng)};
+            const PsoCandidate got = planner.evaluate(c);
+            const Pose2 want = reference_prediction(params, pose, c.v, c.w);
+            ASSERT_EQ(got.predicted.x, want.x);
+            ASSERT_EQ(got.predicted.y, want.y);
+            ASSERT_EQ(got.predicted.theta, want.theta);
+            const double rho = all.clearance(want, saturated ? params.influence_distance : kInf);
+            // The margin is crossed by the same number, or neither is.
+            if (got.collision && !std::isinf(got.fitness)) continue;
+            ASSERT_EQ(got.clearance, rho) << "field " << field << ", " << n
+                                          << " obstacles, command (" << c.v << ", " << c.w << ")";
+            ++cases;
+          }
+          pruned += planner.diagnostics().gathered < static_cast<int>(world.size());
+          planner.compute(state, waypoint, world);
+          pruned += planner.diagnostics().gathered < static_cast<int>(world.size());
+        }
+      }
+    }
+  }
+  EXPECT_GT(cases, 10000);
+  EXPECT_GT(pruned, 100);  // the pruned set is smaller than the world in most fields
+}
+
+TEST(PsoPlanner, PrunedStepChoosesTheBruteForceCommand) {
+  // The paper's planner (Eq. (10), alpha3 / rho unsaturated) against a swarm with the same seed
+  // whose objective scans every obstacle: the same command and fitness, bit for bit.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int differing_from_brake = 0;
+  for (int field = 0; field < 60; ++field) {
+    const int n = 1 + static_cast<int>(field * field * 0.3);
+    const World world = random_field(rng, n, 5.0 + 0.03 * n, 1.2);
+    const ClearanceBackend backend =
+        field % 3 == 0 ? ClearanceBackend::Fcl : ClearanceBackend::Analytic;
+    const Footprint fp = field % 2 ? Footprint::circle(field % 4 == 1 ? 1e-6 : 0.3)
+                                   : Footprint::rectangle(0.8, 0.5, 0.2);
+    PsoParams params = PsoParams::paper();
+    params.clearance_backend = backend;
+    params.swarm.seed = static_cast<std::uint64_t>(field);
+    PsoPlanner planner(params, fp);
+    const Pose2 pose(0.1 * (u(rng) - 0.5), 0.1 * (u(rng) - 0.5), 6.0 * (u(rng) - 0.5));
+    const Vec2 waypoint(8.0 * (u(rng) - 0.5), 8.0 * (u(rng) - 0.5));
+    const Command got = planner.compute({pose, {0.0, 0.0}}, waypoint, world);
+    ASSERT_TRUE(planner.diagnostics().feasible);
+    EXPECT_LE(planner.diagnostics().gathered, n);
+
+    LocalClearance all(fp, backend);
+    all.gather(world, square_region(pose.position(), kInf), pose.position());
+    const double T = params.dt * params.horizon_steps;
+    auto brute = [&](const double* x) {
+      const Pose2 q = reference_prediction(params, pose, x[0], x[1]);
+      const double dx = q.x - waypoint.x(), dy = q.y - waypoint.y();
+      double f = params.alpha1 * (dx * dx + dy * dy) + params.alpha2 * std::abs(x[1]) * T + 0.0;
+      const double rho = all.clearance(q);
+      if (rho <= 0.0) return kInf;  // the paper's margin is 0 and the start is free
+      return f + params.alpha3 / rho;
+    };
+    ParticleSwarm swarm(2, params.swarm);
+    const CommandWindow& win = planner.window();
+    const double lower[2] = {win.v_min, win.w_min}, upper[2] = {win.v_max, win.w_max};
+    const PsoResult& r = swarm.minimize(brute, lower, upper);
+    EXPECT_EQ(got.v, swarm.best()[0]) << "field " << field;
+    EXPECT_EQ(got.w, swarm.best()[1]) << "field " << field;
+    EXPECT_EQ(planner.diagnostics().fitness, r.fitness) << "field " << field;
+    differing_from_brake += got.v > 0.0;
+  }
+  EXPECT_GT(differing_from_brake, 30);
+}
+
+TEST(PsoPlanner, PaperStepAllocatesNothingAfterWarmUp) {
+  std::mt19937 rng(3);
+  const World world = random_field(rng, 500, 12.0, 1.2);
+  for (const ClearanceBackend backend : {ClearanceBackend::Analytic, ClearanceBackend::Fcl}) {
+    for (const Footprint& fp : {Footprint::rectangle(), Footprint::circle(1e-6)}) {
+      PsoParams params = PsoParams::paper();
+      params.clearance_backend = backend;
+      PsoPlanner pso(params, fp);
+      pso.compute({Pose2(0, 0, 0), {0.5, 0.0}}, Vec2(4, 1), world);
+      const long before = g_allocations.load();
+      for (int k = 0; k < 5; ++k) {
+        pso.compute({Pose2(0.05 * k, 0, 0.1 * k), {0.5, 0.1}}, Vec2(4, 1), world);
+      }
+      EXPECT_EQ(g_allocations.load() - before, 0);
+      EXPECT_LT(pso.diagnostics().gathered, 100);  // the pruned set, not the 500
+    }
+  }
 }

@@ -19,7 +19,12 @@
 /// Per control step: the obstacles the chair can reach within the horizon plus the influence
 /// distance are gathered once; each fitness call then evaluates the cheap terms first and skips
 /// the clearance and arc checks when the particle cannot beat its personal best anyway (exact:
-/// the swarm's run is unchanged, see ObjectiveRef).
+/// the swarm's run is unchanged, see ObjectiveRef). When the influence distance is large (the
+/// paper's unsaturated alpha3 / rho against every obstacle), the fitness scans only the obstacles
+/// that can be the nearest one at some predicted pose: no footprint point moves farther than
+/// the reach R (from the command windows and the horizon) within a step, so an obstacle farther
+/// than d0 + 2 R from the footprint now, d0 the nearest one's distance, is never the nearest
+/// (triangle inequality). Exact: every clearance is the same number as against all obstacles.
 ///
 /// Note on the paper's exact formula: with Eq. (8) over one period the predicted position does
 /// not depend on w at all, so d_f cannot turn the chair toward a way-point and |dtheta_f| always
@@ -31,6 +36,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "chairnav/footprint.hpp"
@@ -39,6 +45,8 @@
 #include "chairnav/pso.hpp"
 
 namespace chairnav {
+
+class ClearanceSource;  // internal (cpp/src/clearance_source.hpp)
 
 /// Parameters of PsoPlanner. The defaults are the improved planner (our choices where the paper
 /// is open, and the options beyond it switched on); `PsoParams::paper()` is the paper's planner
@@ -162,20 +170,35 @@ class PsoPlanner : public LocalPlanner {
   void prepare(const PlannerState& state, const Vec2& waypoint, const World& world);
   /// The command window of the last prepare() / compute().
   const CommandWindow& window() const { return window_; }
-  /// Eq. (10) for `command` at the state of the last prepare() / compute().
+  /// Eq. (10) for `command` at the state of the last prepare() / compute(). The obstacles are
+  /// those that matter to the commands of the step's acceleration window (which holds the comfort
+  /// window and every command compute() returns); score commands inside it. Throws
+  /// InvalidArgument for a NaN or infinite command.
   PsoCandidate evaluate(const Command& command) const;
+
+  ~PsoPlanner() override;
+  PsoPlanner(PsoPlanner&&) noexcept;
+  PsoPlanner& operator=(PsoPlanner&&) noexcept;
 
  private:
   double prediction_time() const { return params_.dt * params_.horizon_steps; }
   // evaluate(), exact when the fitness is <= bound; above it may stop at a lower bound > bound.
   PsoCandidate evaluate_below(const Command& command, double bound) const;
+  // Eq. (8) over the horizon for a finite command.
+  Pose2 predict(double v, double w) const;
+  // rho at `pose`: the pruned set when the step has one.
+  double clearance_at(const Pose2& pose, double cap) const;
   // Clearance queries one arc check may spend: an arc skimming an obstacle for the whole horizon
   // within ~(v + R w) T / budget of the margin counts as colliding (a few centimetres).
   static constexpr int kArcQueryBudget = 64;
 
   PsoParams params_;
   Unicycle unicycle_;
-  LocalClearance clearance_;
+  LocalClearance clearance_;  // every obstacle near the chair (the arc check's)
+  // The obstacles that can be the nearest one at a predicted pose (see the file comment), used
+  // for rho when the step is `pruned_` (same backend as clearance_).
+  std::unique_ptr<ClearanceSource> near_;
+  bool pruned_{false};
   ParticleSwarm swarm_;
   // Context of the current step.
   Pose2 pose_;
@@ -184,6 +207,7 @@ class PsoPlanner : public LocalPlanner {
   bool has_bearing_{false};
   double start_clearance_{0.0};
   double margin_{0.0};
+  double cos0_{1.0}, sin0_{0.0};  // of pose_.theta: the first prediction step's, once per step
   CommandWindow window_;
 };
 

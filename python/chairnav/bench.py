@@ -45,6 +45,7 @@ __all__ = [
     "define_sweep",
     "expand_runs",
     "load_results",
+    "local_cluster",
     "main",
     "main_bench",
     "main_report",
@@ -550,13 +551,16 @@ def _overrides(task: Mapping[str, Any]) -> Dict[str, Any]:
     return out
 
 
-def run_task(task: Mapping[str, Any]) -> Dict[str, Any]:
+def run_task(task: Mapping[str, Any], scenario: Any = None) -> Dict[str, Any]:
     """Run one task and return its result row; an exception becomes the row's ``error``.
 
     Parameters
     ----------
     task
         One entry of :func:`expand_runs`.
+    scenario
+        The task's world already loaded (what the Dask engine broadcasts), or None to load it
+        here, once per process.
 
     Returns
     -------
@@ -576,7 +580,9 @@ def run_task(task: Mapping[str, Any]) -> Dict[str, Any]:
     }
     t0 = time.perf_counter()
     try:
-        scn = _scenario(task["kind"], task["source"], task["world"])
+        scn = scenario
+        if scn is None:
+            scn = _scenario(task["kind"], task["source"], task["world"])
         run = simulate(scn, planner=task["planner"], seed=int(task["seed"]), **_overrides(task))
     except Exception as e:  # noqa: BLE001  (a failing run is a result, it must not stop the sweep)
         msg = " ".join(str(e).split())  # one line: the store and the report are line oriented
@@ -596,9 +602,42 @@ def run_task(task: Mapping[str, Any]) -> Dict[str, Any]:
     return row
 
 
-def run_batch(tasks: Sequence[Mapping[str, Any]]) -> List[Dict[str, Any]]:
-    """Run several tasks in one worker call (fewer round trips for fast planners)."""
-    return [run_task(t) for t in tasks]
+def run_batch(
+    tasks: Sequence[Mapping[str, Any]], scenarios: Optional[Mapping[str, Any]] = None
+) -> List[Dict[str, Any]]:
+    """Run several tasks in one worker call (fewer round trips for fast planners).
+
+    Parameters
+    ----------
+    tasks
+        Entries of :func:`expand_runs`.
+    scenarios
+        world id -> loaded scenario for some or all of the tasks' worlds (the others are loaded
+        by the worker process, once).
+    """
+    scenarios = scenarios or {}
+    return [run_task(t, scenarios.get(t["world"])) for t in tasks]
+
+
+def _preload(tasks: Sequence[Mapping[str, Any]]) -> Dict[str, Any]:
+    """Load every world of `tasks` once, in the parent: world id -> scenario.
+
+    Forked pool workers inherit the cache (no worker parses a YAML file or generates a suite);
+    the Dask engine broadcasts these scenarios to its workers once, so that they need neither
+    the files nor chairnav.worlds' generator. A world that does not load is left out: its worker
+    raises the same error and stores it in each of its rows.
+    """
+    out: Dict[str, Any] = {}
+    tried = set()
+    for t in tasks:
+        if t["world"] in tried:
+            continue
+        tried.add(t["world"])
+        try:
+            out[t["world"]] = _scenario(t["kind"], t["source"], t["world"])
+        except Exception:  # noqa: BLE001  (reported per run, by the worker)
+            pass
+    return out
 
 
 def _ignore_sigint() -> None:
@@ -818,31 +857,75 @@ class _Progress:
             self.bar.close()
 
 
-def _dask_client(address: str, workers: int, stack: contextlib.ExitStack) -> Any:
+#: Dask settings of the clusters and clients a sweep starts. What a local sweep does not use costs
+#: CPU that its runs need on a small machine (an idle 2-worker LocalCluster took 11-12 % of a
+#: core, 1.5 % with these): every server (the scheduler, each nanny and worker, the client)
+#: checks its event loop's health every 20 ms and samples the system every 0.5 s for the
+#: dashboard; the profiler samples each worker thread every 10 ms; work stealing rebalances
+#: tasks that the sweep already feeds two per worker.
+DASK_CONFIG = {
+    "distributed.admin.tick.interval": "1s",
+    "distributed.admin.system-monitor.interval": "5s",
+    "distributed.worker.profile.enabled": False,
+    "distributed.scheduler.work-stealing": False,
+}
+
+
+def _distributed() -> Any:
     try:
-        from distributed import Client, LocalCluster
+        import distributed
     except ModuleNotFoundError:
         raise BenchError(
             "--dask needs dask.distributed, an optional extra: pip install 'chairnav[dask]' "
             "(or pip install 'dask[distributed]')"
         ) from None
-    if address == "local":
-        cluster = stack.enter_context(
-            LocalCluster(
-                n_workers=workers,
-                threads_per_worker=1,  # runs hold the GIL between C++ calls: processes scale
-                processes=True,
-                host="127.0.0.1",
-                dashboard_address=":0",  # a free port: never "8787 is in use" warnings
-                silence_logs=40,
-            )
+    return distributed
+
+
+def local_cluster(workers: int) -> Any:
+    """The dask LocalCluster of ``--dask local``, to run several sweeps on one cluster.
+
+    Parameters
+    ----------
+    workers
+        Worker processes, one thread each (a run holds the GIL between its C++ calls).
+
+    Returns
+    -------
+    distributed.LocalCluster
+        On 127.0.0.1, with :data:`DASK_CONFIG` and no memory limit (as the process pool: the
+        nanny and worker memory monitors would poll every 0.1 s). Use it as a context manager
+        and pass its ``scheduler_address`` as ``dask=``.
+    """
+    import dask
+
+    distributed = _distributed()
+    with dask.config.set(DASK_CONFIG):  # the nannies hand this config to their workers
+        return distributed.LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            memory_limit=0,
+            host="127.0.0.1",
+            dashboard_address=":0",  # a free port: never "8787 is in use" warnings
+            silence_logs=40,
         )
-        return stack.enter_context(Client(cluster))
+
+
+def _dask_client(address: str, workers: int, stack: contextlib.ExitStack) -> Any:
+    import dask
+
+    distributed = _distributed()
+    if address == "local":
+        cluster = stack.enter_context(local_cluster(workers))
+        with dask.config.set(DASK_CONFIG):
+            return stack.enter_context(distributed.Client(cluster))
     if not address.startswith(("tcp://", "tls://", "ws://", "wss://", "inproc://")):
         raise BenchError(f"--dask {address!r}: expected 'local' or a scheduler address such as tcp://host:8786")
     try:
         # 5 s to connect, so that an unreachable scheduler is reported well within 10 s.
-        return stack.enter_context(Client(address, timeout="5s"))
+        with dask.config.set(DASK_CONFIG):  # the client's own loop; a running cluster keeps its own
+            return stack.enter_context(distributed.Client(address, timeout="5s"))
     except Exception as e:  # noqa: BLE001  (OSError, TimeoutError, or garbage from a non-dask port)
         detail = " ".join(str(e).split())[:120] or type(e).__name__
         raise BenchError(f"--dask {address}: cannot reach the scheduler ({detail})") from None
@@ -889,16 +972,27 @@ def _iter_pool(batcher: _Batcher, workers: int) -> Iterator[List[Dict[str, Any]]
         pool.shutdown(wait=True, cancel_futures=True)
 
 
-def _iter_dask(client: Any, batcher: _Batcher, workers: int) -> Iterator[List[Dict[str, Any]]]:
+def _iter_dask(client: Any, batcher: _Batcher, workers: int,
+               scenarios: Mapping[str, Any]) -> Iterator[List[Dict[str, Any]]]:
     from distributed import as_completed
 
     n = max(workers, len(client.scheduler_info().get("workers", {})) or workers)
+    # Every loaded world once to every worker (a worker that joins later fetches it from a
+    # peer): a batch names its worlds' futures and ships no scenario, and the workers need
+    # neither the scenario files at the same paths nor chairnav.worlds' generator.
+    shared = client.scatter(dict(scenarios), broadcast=True, hash=False) if scenarios else {}
+
+    def submit(batch: List[Dict[str, Any]]) -> Any:
+        worlds = {t["world"] for t in batch}
+        return client.submit(run_batch, batch, {w: shared[w] for w in worlds if w in shared},
+                             pure=False)
+
     futures = []
     for _ in range(2 * n):
         b = batcher.next()
         if b is None:
             break
-        futures.append(client.submit(run_batch, b, pure=False))
+        futures.append(submit(b))
     queue = as_completed(futures)
     try:
         for fut in queue:
@@ -906,7 +1000,7 @@ def _iter_dask(client: Any, batcher: _Batcher, workers: int) -> Iterator[List[Di
             batcher.record(rows)
             nxt = batcher.next()
             if nxt is not None:
-                f = client.submit(run_batch, nxt, pure=False)
+                f = submit(nxt)
                 futures.append(f)
                 queue.add(f)
             yield rows
@@ -967,9 +1061,11 @@ def run_sweep(
         with contextlib.ExitStack() as stack:
             stack.callback(bar.close)
             if dask is None:
+                _preload(todo)  # before the fork: the pool's workers inherit the cache
                 it = _iter_pool(batcher, workers)
             else:
-                it = _iter_dask(_dask_client(dask, workers, stack), batcher, workers)
+                client = _dask_client(dask, workers, stack)
+                it = _iter_dask(client, batcher, workers, _preload(todo))
             stack.callback(it.close)
             for rows in it:
                 write_part(out, rows)

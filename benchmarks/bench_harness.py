@@ -8,12 +8,13 @@
 - with ``--big``: 1000 runs interrupted half-way (SIGINT), resumed, then reported, against the
   same 1000 runs in one go (target: pool time + 5 %).
 
-Run: ``.venv/bin/python benchmarks/bench_harness.py [--seeds 20] [--big]``.
+Run: ``.venv/bin/python benchmarks/bench_harness.py [--seeds 20] [--repeat 3] [--big]``.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
 import signal
 import subprocess
@@ -41,23 +42,23 @@ def bare(seeds) -> float:
     return time.perf_counter() - t0
 
 
+_RUNS = iter(range(10**6))
+
+
 def harness(seeds, tmp: Path, name: str, **kw) -> float:
     sweep = bench.define_sweep(WORLDS, PLANNERS, list(seeds))
     t0 = time.perf_counter()
-    stats = bench.run_sweep(sweep, tmp / name, progress=False, **kw)
+    stats = bench.run_sweep(sweep, tmp / f"{name}-{next(_RUNS)}", progress=False, **kw)
     elapsed = time.perf_counter() - t0
     assert stats["ran"] == stats["total"], stats
     return elapsed
 
 
-def dask_steady(seeds, tmp: Path) -> float:
-    """Dask with the LocalCluster already up (the sweep alone)."""
-    from distributed import Client, LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, host="127.0.0.1",
-                      dashboard_address=":0", silence_logs=40) as cluster, Client(cluster) as c:
-        c.run(lambda: __import__("chairnav.bench"))  # warm the workers' imports
-        return harness(seeds, tmp, "dask-steady", dask=cluster.scheduler_address)
+def rows_of(tmp: Path, name: str):
+    """The rows of the first sweep called `name`, keyed by run, without the timing columns."""
+    out = next(p for p in sorted(tmp.iterdir()) if p.name.startswith(f"{name}-"))
+    return {r["key"]: {k: v for k, v in r.items() if k not in bench.TIMING_COLUMNS}
+            for r in bench.load_results(out)}
 
 
 def big(tmp: Path, env) -> None:
@@ -86,6 +87,9 @@ def big(tmp: Path, env) -> None:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=20, help="seeds per world and planner")
+    ap.add_argument("--repeat", type=int, default=1,
+                    help="measure each engine this many times, interleaved, and keep the best "
+                    "(a machine shared with other jobs)")
     ap.add_argument("--big", action="store_true", help="also the 1000-run resume + report check")
     a = ap.parse_args()
     seeds = range(a.seeds)
@@ -93,28 +97,48 @@ def main() -> None:
     env = dict(os.environ)
     env["PYTHONPATH"] = os.pathsep.join([str(Path(bench.__file__).resolve().parents[1]),
                                          env.get("PYTHONPATH", "")])
+    try:
+        import distributed
+    except ModuleNotFoundError:
+        distributed = None
     print(f"{n} runs: {', '.join(WORLDS)} x {', '.join(PLANNERS)} x {a.seeds} seeds, "
-          f"{os.cpu_count()} cores")
-    with tempfile.TemporaryDirectory() as d:
+          f"{os.cpu_count()} cores, load {os.getloadavg()[0]:.1f}"
+          + (f", best of {a.repeat}" if a.repeat > 1 else ""))
+    with tempfile.TemporaryDirectory() as d, contextlib.ExitStack() as stack:
         tmp = Path(d)
         bare(range(2))  # warm caches and imports
-        t_bare = bare(seeds)
-        t_1 = harness(seeds, tmp, "pool1", workers=1)
-        t_2 = harness(seeds, tmp, "pool2", workers=2)
+        if distributed is not None:
+            # The cluster of a sweep on a running cluster, up before the timings start.
+            cluster = stack.enter_context(bench.local_cluster(2))
+            with distributed.Client(cluster) as c:
+                c.run(lambda: __import__("chairnav.bench"))  # warm the workers' imports
+        t: dict = {}
+        for _ in range(a.repeat):
+            for name, f in [
+                ("bare", lambda: bare(seeds)),
+                ("pool1", lambda: harness(seeds, tmp, "pool1", workers=1)),
+                ("pool2", lambda: harness(seeds, tmp, "pool2", workers=2)),
+                ("dask", lambda: harness(seeds, tmp, "dask", dask="local", workers=2)),
+                ("steady", lambda: harness(seeds, tmp, "steady", dask=cluster.scheduler_address)),
+            ]:
+                if name in ("dask", "steady") and distributed is None:
+                    continue
+                t[name] = min(t.get(name, float("inf")), f())
+        t_bare, t_1, t_2 = t["bare"], t["pool1"], t["pool2"]
         print(f"bare cn.simulate loop:   {t_bare:.2f} s ({1000 * t_bare / n:.1f} ms/run)")
         print(f"bench, 1 pool worker:    {t_1:.2f} s: overhead {100 * (t_1 / t_bare - 1):+.1f} % "
               "(target <= 5 %)")
-        print(f"bench, 2 pool workers:   {t_2:.2f} s: {t_1 / t_2:.2f}x from 1 worker (target >= 1.8x)")
-        try:
-            import distributed  # noqa: F401
-        except ModuleNotFoundError:
+        print(f"bench, 2 pool workers:   {t_2:.2f} s: {t_1 / t_2:.2f}x from 1 worker "
+              "(target >= 1.8x)")
+        if distributed is None:
             print("dask: not installed (pip install 'dask[distributed]'), skipped")
         else:
-            t_d = harness(seeds, tmp, "dask", dask="local", workers=2)
-            t_ds = dask_steady(seeds, tmp)
-            print(f"dask LocalCluster, 2:    {t_d:.2f} s with start-up ({100 * (t_d / t_2 - 1):+.1f} % "
-                  f"vs pool), {t_ds:.2f} s on a running cluster ({100 * (t_ds / t_2 - 1):+.1f} %; "
-                  "target within 10 %)")
+            t_d, t_ds = t["dask"], t["steady"]
+            same = rows_of(tmp, "pool2") == rows_of(tmp, "dask") == rows_of(tmp, "steady")
+            print(f"dask LocalCluster, 2:    {t_d:.2f} s with start-up "
+                  f"({100 * (t_d / t_2 - 1):+.1f} % vs pool), {t_ds:.2f} s on a running cluster "
+                  f"({100 * (t_ds / t_2 - 1):+.1f} %; "
+                  f"target within 10 %); rows {'identical' if same else 'DIFFER'} to the pool's")
         if a.big:
             big(tmp, env)
 

@@ -5,7 +5,9 @@
 # posts-robot worlds): 0.42 m x 0.33 m about its axle, 0.5 m/s, a 270 degree 2.5 m scanner.
 # Every blocked cell of the map is a known obstacle; the two unknown obstacles are boxes the map
 # lacks, on the way from the west corner to the east one: one in the gap between the west and
-# the middle pillar, one between four pillars south-east of the middle.
+# the middle pillar, one between four pillars south-east of the middle. The default goal is the
+# north side, which every planner reaches driving forward (seed 0); `--goal east`, past the
+# boxes, is the hard one: PSO reaches it after a reverse recovery and pure pursuit stalls there.
 name: tb3-sandbox
 description: "TurtleBot3 world map (hexagon with 9 pillars) for a small robot: seven places, two boxes the map lacks"
 map: tb3_sandbox
@@ -30,4 +32,4 @@ obstacles:
   - {type: box, center: [-0.55, 0.0], size: [0.3, 0.3], known: false}               # a box
   - {type: box, center: [0.55, -0.55], size: [0.35, 0.3], angle: 0.4, known: false}  # a crate
 start: {x: -2.2, y: 0.0, theta: 0.0}
-goal: east
+goal: north

@@ -245,6 +245,27 @@ def test_dask_local_cluster_and_scheduler_give_the_pool_rows(reference, tmp_path
     assert _comparable(bench.load_results(tmp_path / "tcp")) == _comparable(rows)
 
 
+def test_dask_broadcasts_the_worlds_and_a_world_that_does_not_load_is_an_error_row(tmp_path):
+    import distributed  # noqa: F401
+    good = yaml.safe_load(cn.scenario_path("paper-case2").read_text())
+    suite = tmp_path / "suite"
+    suite.mkdir()
+    (suite / "bad-dwa.yaml").write_text(yaml.safe_dump(dict(good, planners={"dwa": {"dt": 0.2}})))
+    (suite / "good.yaml").write_text(yaml.safe_dump(good))
+    sweep = bench.define_sweep([str(suite)], ["dwa", "potential-field"], [0])
+    assert set(bench._preload(bench.expand_runs(sweep))) == {f"{suite.name}/good"}
+    bench.run_sweep(sweep, tmp_path / "pool", workers=1, progress=False)
+    with bench.local_cluster(2) as cluster:
+        # The workers get the loaded world from the broadcast, not from the file: moving the
+        # files away after the sweep's definition leaves the good world's rows as they were.
+        (suite / "good.yaml").rename(tmp_path / "moved.yaml")
+        bench.run_sweep(sweep, tmp_path / "dask", dask=cluster.scheduler_address, progress=False)
+    pool, dask = (_comparable(bench.load_results(tmp_path / d)) for d in ("pool", "dask"))
+    assert dask == pool
+    assert {r["status"] for k, r in dask.items() if "bad-dwa" in k} == {"error"}
+    assert {r["status"] for k, r in dask.items() if "/good|" in k} == {"reached"}
+
+
 def test_unreachable_scheduler_is_one_line_within_10_s(tmp_path):
     import distributed  # noqa: F401  (the test command installs the [dask] extra)
     t0 = time.monotonic()

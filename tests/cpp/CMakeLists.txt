@@ -20,6 +20,7 @@ set(CHAIRNAV_TEST_UNITS
   navigator
   planner_registry
   recovery
+  refined_path
   footprint_search
 )
 

@@ -2561,7 +2561,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, lookahead, fine_grid_resolution, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2584,12 +2584,52 @@ class NavigatorParams:
     def allow_reverse_recovery(self, arg1: typing.Any) -> None:
         ...
     @property
+    def cost_radius(self) -> float:
+        """
+        costs end this far beyond inflation_radius [m]
+        """
+    @cost_radius.setter
+    def cost_radius(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def cost_scaling_factor(self) -> float:
+        """
+        decay of the costs with distance [1/m]
+        """
+    @cost_scaling_factor.setter
+    def cost_scaling_factor(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def cost_weight(self) -> float:
+        """
+        D* Lite's penalty near obstacles (Nav2 inflation costs); 0: off
+        """
+    @cost_weight.setter
+    def cost_weight(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def dt(self) -> float:
         """
         control period [s]
         """
     @dt.setter
     def dt(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def fine_grid_resolution(self) -> float:
+        """
+        costs and refinement only on grids at least this fine [m/cell]
+        """
+    @fine_grid_resolution.setter
+    def fine_grid_resolution(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def follow_refined_path(self) -> bool:
+        """
+        steer to a carrot on the refined path instead of the way-points
+        """
+    @follow_refined_path.setter
+    def follow_refined_path(self, arg1: typing.Any) -> None:
         ...
     @property
     def goal_tolerance(self) -> float:
@@ -2640,6 +2680,14 @@ class NavigatorParams:
     def line_of_sight(self, arg1: typing.Any) -> None:
         ...
     @property
+    def lookahead(self) -> float:
+        """
+        the carrot's distance along the path [m]
+        """
+    @lookahead.setter
+    def lookahead(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def max_time(self) -> float:
         """
         [s]
@@ -2686,6 +2734,22 @@ class NavigatorParams:
         """
     @recovery_wait.setter
     def recovery_wait(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def refine_horizon(self) -> float:
+        """
+        refine this much of the path ahead [m]
+        """
+    @refine_horizon.setter
+    def refine_horizon(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def refine_path(self) -> bool:
+        """
+        footprint-aware Hybrid-A* through the D* Lite path ahead; blocks gaps too narrow
+        """
+    @refine_path.setter
+    def refine_path(self, arg1: typing.Any) -> None:
         ...
     @property
     def reverse_distance(self) -> float:
@@ -2867,6 +2931,11 @@ class NavigatorCore:
     def goal(self) -> tuple[float, float]:
         ...
     @property
+    def impassable_cells(self) -> int:
+        """
+        cells the footprint search blocked for D* Lite
+        """
+    @property
     def inflation_radius(self) -> float:
         """
         [m]
@@ -2892,6 +2961,21 @@ class NavigatorCore:
     @property
     def recoveries(self) -> int:
         ...
+    @property
+    def refined_path(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        the footprint-aware path being followed, (N, 3) axle poses [m, rad]; empty: none
+        """
+    @property
+    def refinement_reason(self) -> str:
+        """
+        why the last footprint search found nothing ('' when it did)
+        """
+    @property
+    def refinements(self) -> int:
+        """
+        footprint searches run so far
+        """
     @property
     def replans(self) -> list:
         ...
@@ -2975,6 +3059,11 @@ class Navigator:
         [m]
         """
     @property
+    def impassable_cells(self) -> int:
+        """
+        cells the footprint search blocked for D* Lite
+        """
+    @property
     def inflation_radius(self) -> float:
         """
         c-space inflation in use [m]
@@ -3024,6 +3113,21 @@ class Navigator:
     def recoveries(self) -> int:
         """
         recovery behaviours started
+        """
+    @property
+    def refined_path(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        the footprint-aware path being followed, (N, 3) axle poses [m, rad]; empty: none
+        """
+    @property
+    def refinement_reason(self) -> str:
+        """
+        why the last footprint search found nothing ('' when it did)
+        """
+    @property
+    def refinements(self) -> int:
+        """
+        footprint searches run so far
         """
     @property
     def replans(self) -> list:

@@ -7,6 +7,7 @@ figures of a table come from the same invocation.
 
     PYTHONPATH=build/<name>/stage .venv/bin/python benchmarks/bench_suites.py
     ... bench_suites.py mixed-400 --limit 60 --baseline-limit 24 --max-time 120 --csv out/runs.csv
+    ... bench_suites.py mixed-400 --limit 40 --navigator cost_weight=0   (round 1's global layer)
 
 ``--limit N`` runs the first N worlds; ``--baseline-limit M`` runs the planners other than PSO on
 only the first M of those (they are the comparison, PSO is the subject).
@@ -36,8 +37,17 @@ def main(argv=None) -> None:
     ap.add_argument("--max-time", type=float, default=120.0, help="simulated time per run [s]")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--csv", default=None, help="also write one row per run to this file")
+    ap.add_argument("--navigator", action="append", default=[], metavar="FIELD=VALUE",
+                    help="a NavigatorParams field for every run (repeatable), e.g. cost_weight=0")
     args = ap.parse_args(argv)
     planners = [p.strip() for p in args.planners.split(",") if p.strip()]
+    navigator = {}
+    for item in args.navigator:
+        key, sep, value = item.partition("=")
+        if not sep:
+            ap.error(f"--navigator wants FIELD=VALUE, got {item!r}")
+        low = value.strip().lower()
+        navigator[key.strip()] = (low == "true") if low in ("true", "false") else float(value)
     for p in planners:
         if p not in PLANNERS:
             ap.error(f"unknown planner {p!r} (expected {', '.join(PLANNERS)})")
@@ -54,7 +64,8 @@ def main(argv=None) -> None:
     for family, kinds in sorted(detail.items()):
         if any(kinds.values()):
             print(f"  rejected {family}: " + ", ".join(f"{k} {n}" for k, n in kinds.items()))
-    print(f"max_time {args.max_time:g} s, seed {args.seed}; library defaults for every planner\n")
+    print(f"max_time {args.max_time:g} s, seed {args.seed}; library defaults for every planner"
+          + (f", navigator {navigator}" if navigator else "") + "\n")
 
     def show(r):
         print(f"  {r['planner']:15s} {r['world']:16s} {r['family']:12s} {r['status']:9s} "
@@ -63,7 +74,8 @@ def main(argv=None) -> None:
 
     rows = worlds.run_suite(args.suite, planners=tuple(planners), limit=args.limit,
                             max_time=args.max_time, seed=args.seed,
-                            baseline_limit=args.baseline_limit, progress=show)
+                            baseline_limit=args.baseline_limit, progress=show,
+                            navigator=navigator)
     print()
     print(worlds.rates_table(rows, tuple(planners)))
     print(f"\ntotal {time.perf_counter() - t0:.0f} s wall")

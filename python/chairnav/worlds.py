@@ -1212,7 +1212,7 @@ STATUSES = ("reached", "collision", "no_path", "stuck", "timeout")
 
 def run_suite(name: str, planners: Tuple[str, ...] = ("pso",), limit: Optional[int] = None,
               max_time: float = 120.0, seed: int = 0, baseline_limit: Optional[int] = None,
-              progress=None) -> List[Dict[str, Any]]:
+              progress=None, navigator: Optional[Dict[str, Any]] = None) -> List[Dict[str, Any]]:
     """Simulate every world of a suite with each planner; one record per run.
 
     Parameters
@@ -1231,6 +1231,8 @@ def run_suite(name: str, planners: Tuple[str, ...] = ("pso",), limit: Optional[i
         Planners other than ``"pso"`` run only the first `baseline_limit` of those worlds.
     progress
         Called with each record as it is made (for printing), or None.
+    navigator
+        NavigatorParams fields for every run (e.g. ``{"cost_weight": 0.0}``), or None.
 
     Returns
     -------
@@ -1246,7 +1248,8 @@ def run_suite(name: str, planners: Tuple[str, ...] = ("pso",), limit: Optional[i
     for p in planners:
         subset = members if p == "pso" or baseline_limit is None else members[:baseline_limit]
         for wid, family, scn in subset:
-            run = simulate(scn, planner=p, seed=seed, max_time=max_time)
+            run = simulate(scn, planner=p, seed=seed, max_time=max_time,
+                           navigator=dict(navigator or {}))
             gx, gy = run.goal
             row = {
                 "world": wid, "family": family, "planner": p, "status": run.status,

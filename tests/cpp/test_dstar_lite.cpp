@@ -86,8 +86,10 @@ void expect_valid_path(const OccupancyGrid& g, const std::vector<Cell>& path, co
   EXPECT_NEAR(sum, cost, 1e-9);
 }
 
-// Independent reference for A*: textbook Dijkstra in double over step_cost().
-double dijkstra_cost(const OccupancyGrid& g, const Cell& s, const Cell& t) {
+// Independent reference for A*: textbook Dijkstra in double over step_cost(), each step scaled by
+// `factor(a, b)` (1 for the unweighted rules).
+double dijkstra_cost(const OccupancyGrid& g, const Cell& s, const Cell& t,
+                     const std::function<double(const Cell&, const Cell&)>& factor = nullptr) {
   std::vector<double> dist(g.size(), kInf);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
@@ -101,8 +103,10 @@ double dijkstra_cost(const OccupancyGrid& g, const Cell& s, const Cell& t) {
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const Cell b{a.row + dr, a.col + dc};
-        const double c = step_cost(g, a, b);
-        if (c > 0.0 && d + c < dist[g.index(b)]) {
+        double c = step_cost(g, a, b);
+        if (c <= 0.0) continue;
+        if (factor) c *= factor(a, b);
+        if (d + c < dist[g.index(b)]) {
           dist[g.index(b)] = d + c;
           open.push({d + c, g.index(b)});
         }
@@ -670,31 +674,9 @@ CellCosts random_costs(std::mt19937_64& rng, const OccupancyGrid& g, double weig
 // Independent reference: Dijkstra in double over step_cost() * (1 + w (q_a + q_b) / 504).
 double weighted_dijkstra_cost(const OccupancyGrid& g, const CellCosts& costs, const Cell& s,
                               const Cell& t) {
-  std::vector<double> dist(g.size(), kInf);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> open;
-  dist[g.index(s)] = 0.0;
-  open.push({0.0, g.index(s)});
-  while (!open.empty()) {
-    const auto [d, v] = open.top();
-    open.pop();
-    if (d > dist[v]) continue;
-    const Cell a = g.cell_of_index(v);
-    for (int dr = -1; dr <= 1; ++dr) {
-      for (int dc = -1; dc <= 1; ++dc) {
-        const Cell b{a.row + dr, a.col + dc};
-        const double c = step_cost(g, a, b);
-        if (c <= 0.0) continue;
-        const double w =
-            c * (1.0 + costs.weight * (costs.cost[g.index(a)] + costs.cost[g.index(b)]) / 504.0);
-        if (d + w < dist[g.index(b)]) {
-          dist[g.index(b)] = d + w;
-          open.push({d + w, g.index(b)});
-        }
-      }
-    }
-  }
-  return dist[g.index(t)];
+  return dijkstra_cost(g, s, t, [&](const Cell& a, const Cell& b) {
+    return 1.0 + costs.weight * (costs.cost[g.index(a)] + costs.cost[g.index(b)]) / 504.0;
+  });
 }
 
 // The weighted double cost of a path (legal steps assumed checked by the caller).

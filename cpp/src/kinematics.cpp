@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "chairnav/errors.hpp"
+#include "unicycle_step.hpp"
 
 namespace chairnav {
 
@@ -61,23 +62,12 @@ Pose2 Unicycle::step(const Pose2& pose, const Command& command, double dt,
 
 Pose2 Unicycle::step_euler(const Pose2& p, double v, double w, double dt) {
   check_step(p, v, w, dt);
-  return {p.x + v * std::cos(p.theta) * dt, p.y + v * std::sin(p.theta) * dt,
-          wrap_angle(p.theta + w * dt)};
+  return detail::euler_step(p, std::cos(p.theta), std::sin(p.theta), v, w, dt);
 }
 
 Pose2 Unicycle::step_exact(const Pose2& p, double v, double w, double dt) {
   check_step(p, v, w, dt);
-  const double dtheta = w * dt;
-  if (std::abs(dtheta) < 1e-9) {
-    // Second-order expansion of the arc avoids dividing by a vanishing w.
-    const double mid = p.theta + 0.5 * dtheta;
-    return {p.x + v * dt * std::cos(mid), p.y + v * dt * std::sin(mid),
-            wrap_angle(p.theta + dtheta)};
-  }
-  const double r = v / w;
-  const double th1 = p.theta + dtheta;
-  return {p.x + r * (std::sin(th1) - std::sin(p.theta)),
-          p.y - r * (std::cos(th1) - std::cos(p.theta)), wrap_angle(th1)};
+  return detail::exact_step(p, std::cos(p.theta), std::sin(p.theta), v, w, dt);
 }
 
 }  // namespace chairnav

@@ -7,6 +7,7 @@
 #include "chairnav/errors.hpp"
 #include "clearance_source.hpp"
 #include "planner_support.hpp"
+#include "unicycle_step.hpp"
 
 namespace chairnav {
 
@@ -128,27 +129,16 @@ double PsoPlanner::clearance_at(const Pose2& pose, double cap) const {
 }
 
 Pose2 PsoPlanner::predict(double v, double w) const {
-  // Eq. (8): the pose after the horizon, the command held constant. The arithmetic of
-  // Unicycle::step_euler and step_exact, operation for operation (the same bits), without their
-  // argument checks (prepare() checked the pose, the commands are finite) and with the start
-  // heading's cosine and sine computed once per step instead of once per particle.
+  // Eq. (8): the pose after the horizon, the command held constant: Unicycle's step arithmetic
+  // (unicycle_step.hpp) without its argument checks (prepare() checked the pose, the commands
+  // are finite), the start heading's cosine and sine computed once per control step.
   const double dt = params_.dt;
   if (params_.integration == Integration::Euler) {
-    Pose2 p(pose_.x + v * cos0_ * dt, pose_.y + v * sin0_ * dt, wrap_angle(pose_.theta + w * dt));
+    Pose2 p = detail::euler_step(pose_, cos0_, sin0_, v, w, dt);
     for (int k = 1; k < params_.horizon_steps; ++k) p = Unicycle::step_euler(p, v, w, dt);
     return p;
   }
-  const double T = prediction_time();
-  const double dtheta = w * T;
-  if (std::abs(dtheta) < 1e-9) {
-    const double mid = pose_.theta + 0.5 * dtheta;
-    return {pose_.x + v * T * std::cos(mid), pose_.y + v * T * std::sin(mid),
-            wrap_angle(pose_.theta + dtheta)};
-  }
-  const double r = v / w;
-  const double th1 = pose_.theta + dtheta;
-  return {pose_.x + r * (std::sin(th1) - sin0_), pose_.y - r * (std::cos(th1) - cos0_),
-          wrap_angle(th1)};
+  return detail::exact_step(pose_, cos0_, sin0_, v, w, prediction_time());
 }
 
 PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) const {

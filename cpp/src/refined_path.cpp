@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <limits>
+#include <unordered_set>
 
 #include "chairnav/errors.hpp"
 
@@ -68,8 +68,9 @@ std::vector<Cell> RefinedPath::impassable(const std::vector<Cell>& path) const {
   if (!active_ || path.empty()) return out;
   const OccupancyGrid& g = search_.grid();
   const double horizon_cells = params_.horizon / g.resolution();
-  std::vector<int> seen;
-  auto is_seen = [&](int idx) { return std::find(seen.begin(), seen.end(), idx) != seen.end(); };
+  // Cells looked at (a set: a long gap visits hundreds, and this runs only when a search failed).
+  std::unordered_set<int> seen;
+  auto is_seen = [&](int idx) { return seen.count(idx) != 0; };
   double s = 0.0;
   for (std::size_t k = 0; k < path.size() && s <= horizon_cells; ++k) {
     if (k > 0) {
@@ -82,7 +83,7 @@ std::vector<Cell> RefinedPath::impassable(const std::vector<Cell>& path) const {
     // Grow through the neighbouring free cells where nothing fits either: the rest of the gap
     // (bounded, so a long wall of near misses costs little).
     std::deque<Cell> queue{c};
-    seen.push_back(g.index(c));
+    seen.insert(g.index(c));
     int grown = 0;
     while (!queue.empty() && grown < 400) {
       const Cell u = queue.front();
@@ -96,7 +97,7 @@ std::vector<Cell> RefinedPath::impassable(const std::vector<Cell>& path) const {
           const int idx = g.index(n);
           if (g.blocked_unchecked(n.row, n.col) || is_seen(idx)) continue;
           if (std::abs(n.row - c.row) > 12 || std::abs(n.col - c.col) > 12) continue;
-          seen.push_back(idx);
+          seen.insert(idx);
           if (!search_.fits_some_heading(n)) queue.push_back(n);
         }
       }
@@ -128,10 +129,9 @@ Vec2 RefinedPath::carrot(const Pose2& pose) {
 }
 
 bool RefinedPath::needs_refresh(const Pose2& pose, double off_path) const {
-  if (!active_) return false;
+  // A valid path is active and has at least its start pose.
   if (!valid_) return false;
   const auto& poses = last_.poses;
-  if (poses.empty()) return false;
   if ((poses[near_].position() - pose.position()).norm() > off_path) return true;
   return !ends_at_goal_ && along_.back() - along_[near_] < 0.4 * params_.horizon;
 }

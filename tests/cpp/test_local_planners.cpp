@@ -34,25 +34,7 @@ constexpr double kPi = 3.14159265358979323846;
 // A world of random boxes, discs and triangles around the origin, none covering `keep_free`.
 World random_world(std::mt19937& rng, int n, double half_extent, const Vec2& keep_free,
                    double free_radius) {
-  std::uniform_real_distribution<double> pos(-half_extent, half_extent), size(0.1, 0.6),
-      angle(-kPi, kPi), kind(0.0, 1.0);
-  World w;
-  while (static_cast<int>(w.size()) < n) {
-    const Vec2 c(pos(rng), pos(rng));
-    if ((c - keep_free).norm() < free_radius) continue;
-    const double k = kind(rng);
-    if (k < 0.6) {
-      w.add_box(c, {size(rng), size(rng)}, angle(rng));
-    } else if (k < 0.85) {
-      w.add_circle(c, 0.5 * size(rng));
-    } else {
-      const double r = size(rng), a = angle(rng);
-      w.add_polygon({c + r * Vec2(std::cos(a), std::sin(a)),
-                     c + r * Vec2(std::cos(a + 2.2), std::sin(a + 2.2)),
-                     c + r * Vec2(std::cos(a + 4.1), std::sin(a + 4.1))});
-    }
-  }
-  return w;
+  return chairnav::testing::random_obstacles(rng, n, half_extent, keep_free, free_radius, 0.6, 0.6);
 }
 
 // The lowest Eq. (10) value on a dense grid over the planner's window (after prepare()).

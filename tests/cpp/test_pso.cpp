@@ -36,26 +36,7 @@ double sphere(const double* x, int n, const double* centre) {
 // Boxes (most), discs and triangles in a square of half-width `half` [m], none nearer than
 // `free_radius` [m] to the origin, where the chair stands.
 World random_field(std::mt19937& rng, int n, double half, double free_radius) {
-  constexpr double kPi = 3.14159265358979323846;
-  std::uniform_real_distribution<double> pos(-half, half), size(0.1, 0.5), angle(-kPi, kPi),
-      kind(0.0, 1.0);
-  World w;
-  while (static_cast<int>(w.size()) < n) {
-    const Vec2 c(pos(rng), pos(rng));
-    if (c.norm() < free_radius) continue;
-    const double k = kind(rng);
-    if (k < 0.7) {
-      w.add_box(c, {size(rng), size(rng)}, angle(rng));
-    } else if (k < 0.85) {
-      w.add_circle(c, 0.5 * size(rng));
-    } else {
-      const double r = size(rng), a = angle(rng);
-      w.add_polygon({c + r * Vec2(std::cos(a), std::sin(a)),
-                     c + r * Vec2(std::cos(a + 2.2), std::sin(a + 2.2)),
-                     c + r * Vec2(std::cos(a + 4.1), std::sin(a + 4.1))});
-    }
-  }
-  return w;
+  return chairnav::testing::random_obstacles(rng, n, half, Vec2::Zero(), free_radius, 0.5, 0.7);
 }
 
 // Eq. (8) by Unicycle, the reference the planner's own prediction must match bit for bit.

@@ -3,9 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
 #include <string>
 
 #include "chairnav/errors.hpp"
+#include "chairnav/geometry.hpp"
+#include "chairnav/world.hpp"
 
 namespace chairnav::testing {
 
@@ -29,6 +33,33 @@ void expect_throw_message(F&& f, const std::string& needle) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
+}
+
+/// `n` random obstacles in the square of half-width `half` [m] about the origin: boxes (a share
+/// `box_share`), discs (up to 0.85) and triangles, sizes 0.1 .. `max_size` [m], none with its
+/// centre nearer than `free_radius` [m] to `keep_free`.
+inline World random_obstacles(std::mt19937& rng, int n, double half, const Vec2& keep_free,
+                              double free_radius, double max_size, double box_share) {
+  constexpr double kPi = 3.14159265358979323846;
+  std::uniform_real_distribution<double> pos(-half, half), size(0.1, max_size), angle(-kPi, kPi),
+      kind(0.0, 1.0);
+  World w;
+  while (static_cast<int>(w.size()) < n) {
+    const Vec2 c(pos(rng), pos(rng));
+    if ((c - keep_free).norm() < free_radius) continue;
+    const double k = kind(rng);
+    if (k < box_share) {
+      w.add_box(c, {size(rng), size(rng)}, angle(rng));
+    } else if (k < 0.85) {
+      w.add_circle(c, 0.5 * size(rng));
+    } else {
+      const double r = size(rng), a = angle(rng);
+      w.add_polygon({c + r * Vec2(std::cos(a), std::sin(a)),
+                     c + r * Vec2(std::cos(a + 2.2), std::sin(a + 2.2)),
+                     c + r * Vec2(std::cos(a + 4.1), std::sin(a + 4.1))});
+    }
+  }
+  return w;
 }
 
 }  // namespace chairnav::testing

@@ -100,6 +100,11 @@ void LocalClearance::gather(const World& world, const Aabb2& region, const Vec2&
   source_->gather(world, region, anchor);
 }
 
+void LocalClearance::gather_near(const World& world, const Aabb2& region, const Pose2& pose,
+                                 double reach) {
+  source_->gather_near(world, region, pose, reach);
+}
+
 std::size_t LocalClearance::gathered() const { return source_->gathered(); }
 
 int LocalClearance::obstacle_index(std::size_t k) const {

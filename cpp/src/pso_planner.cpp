@@ -5,7 +5,6 @@
 #include <string>
 
 #include "chairnav/errors.hpp"
-#include "clearance_source.hpp"
 #include "planner_support.hpp"
 #include "unicycle_step.hpp"
 
@@ -64,15 +63,9 @@ void PsoParams::validate() const {
 PsoPlanner::PsoPlanner(const PsoParams& params, const Footprint& footprint)
     : params_(detail::validated(params)),
       unicycle_(params.limits),
-      clearance_(footprint, params.clearance_backend),  // checks the backend
-      near_(params.clearance_backend == ClearanceBackend::Analytic
-                ? make_analytic_clearance(footprint)
-                : make_fcl_clearance(footprint)),
+      clearance_(footprint, params.clearance_backend),
+      near_(footprint, params.clearance_backend),
       swarm_(2, params.swarm) {}
-
-PsoPlanner::~PsoPlanner() = default;
-PsoPlanner::PsoPlanner(PsoPlanner&&) noexcept = default;
-PsoPlanner& PsoPlanner::operator=(PsoPlanner&&) noexcept = default;
 
 void PsoPlanner::reset() { swarm_.reseed(params_.swarm.seed); }
 
@@ -109,7 +102,7 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
       fp.shape() == Footprint::Shape::Circle ? std::abs(fp.offset()) : fp.bounding_radius();
   const double R = v_reach * T + std::min(w_reach * T, 2.0) * arm;
   pruned_ = 2.0 * R + fp.bounding_radius() < reach;
-  if (pruned_) near_->gather_near(world, region, pose_, R);
+  if (pruned_) near_.gather_near(world, region, pose_, R);
   // The arc check queries the full set (its poses are in reach too, but it is not ours).
   if (!pruned_ || params_.check_arc) clearance_.gather(world, region, pose_.position());
   start_clearance_ = clearance_at(pose_, kInf);
@@ -125,7 +118,7 @@ PsoCandidate PsoPlanner::evaluate(const Command& command) const {
 }
 
 double PsoPlanner::clearance_at(const Pose2& pose, double cap) const {
-  return pruned_ ? near_->clearance(pose, cap) : clearance_.clearance(pose, cap);
+  return pruned_ ? near_.clearance(pose, cap) : clearance_.clearance(pose, cap);
 }
 
 Pose2 PsoPlanner::predict(double v, double w) const {
@@ -229,7 +222,7 @@ Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, con
   diagnostics_ = PlannerDiagnostics{};
   diagnostics_.iterations = r.iterations;
   diagnostics_.evaluations = r.evaluations;
-  diagnostics_.gathered = static_cast<int>(pruned_ ? near_->gathered() : clearance_.gathered());
+  diagnostics_.gathered = static_cast<int>(pruned_ ? near_.gathered() : clearance_.gathered());
   diagnostics_.feasible = std::isfinite(r.fitness);
   if (!diagnostics_.feasible) {
     // Nothing safe inside the (comfort) window: stop as hard as the chair allows.

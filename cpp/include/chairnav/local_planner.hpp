@@ -152,6 +152,12 @@ class LocalClearance {
   /// whose bounding box overlaps `region` [m]; `anchor` [m] (the chair's position) orders them.
   /// An infinite region takes every obstacle. The world must outlive the following queries.
   void gather(const World& world, const Aabb2& region, const Vec2& anchor);
+  /// Of the obstacles whose bounding box overlaps `region` (centred on `pose`'s position), selects
+  /// at least those that can be the nearest one to the footprint at any pose none of whose
+  /// footprint points lies farther than `reach` [m] from where it is at `pose`: those within
+  /// d0 + 2 reach of the footprint at `pose`, d0 the nearest one's distance (triangle
+  /// inequality). For every such pose clearance() then returns what it would after gather().
+  void gather_near(const World& world, const Aabb2& region, const Pose2& pose, double reach);
   /// Keeps `owner` alive until the next hold(): what owns the world of the last gather().
   void hold(std::shared_ptr<const void> owner) { held_ = std::move(owner); }
   /// Number of obstacles gathered.

@@ -36,7 +36,6 @@
 
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <string>
 
 #include "chairnav/footprint.hpp"
@@ -45,8 +44,6 @@
 #include "chairnav/pso.hpp"
 
 namespace chairnav {
-
-class ClearanceSource;  // internal (cpp/src/clearance_source.hpp)
 
 /// Parameters of PsoPlanner. The defaults are the improved planner (our choices where the paper
 /// is open, and the options beyond it switched on); `PsoParams::paper()` is the paper's planner
@@ -176,10 +173,6 @@ class PsoPlanner : public LocalPlanner {
   /// InvalidArgument for a NaN or infinite command.
   PsoCandidate evaluate(const Command& command) const;
 
-  ~PsoPlanner() override;
-  PsoPlanner(PsoPlanner&&) noexcept;
-  PsoPlanner& operator=(PsoPlanner&&) noexcept;
-
  private:
   double prediction_time() const { return params_.dt * params_.horizon_steps; }
   // evaluate(), exact when the fitness is <= bound; above it may stop at a lower bound > bound.
@@ -196,8 +189,8 @@ class PsoPlanner : public LocalPlanner {
   Unicycle unicycle_;
   LocalClearance clearance_;  // every obstacle near the chair (the arc check's)
   // The obstacles that can be the nearest one at a predicted pose (see the file comment), used
-  // for rho when the step is `pruned_` (same backend as clearance_).
-  std::unique_ptr<ClearanceSource> near_;
+  // for rho when the step is `pruned_`.
+  LocalClearance near_;
   bool pruned_{false};
   ParticleSwarm swarm_;
   // Context of the current step.

@@ -12,6 +12,21 @@ namespace chairnav {
 
 namespace {
 constexpr double kSmallBox = 0.05;  // [m] side of a sensed box placed at the hit point
+
+// Calls f(dr, dc, d2) for the cell offsets within `radius` [m] and a cell, d2 [m^2] the squared
+// distance from the square of cell (0, 0) to the centre of cell (dr, dc): the c-space kernel and
+// the cost kernel walk the same offsets.
+template <class F>
+void for_kernel_offsets(double radius, double res, F&& f) {
+  const int reach = static_cast<int>(std::ceil(radius / res + 0.5));
+  for (int dr = -reach; dr <= reach; ++dr) {
+    for (int dc = -reach; dc <= reach; ++dc) {
+      const double dx = std::max(0.0, std::abs(dc) - 0.5) * res;
+      const double dy = std::max(0.0, std::abs(dr) - 0.5) * res;
+      f(dr, dc, dx * dx + dy * dy);
+    }
+  }
+}
 }  // namespace
 
 void CostLayer::validate(const char* prefix) const {
@@ -44,19 +59,13 @@ PerceivedMap::PerceivedMap(const World& world, const Aabb2& bounds, double resol
 // Penalties around every blocked cell that borders a free one (the nearest blocked square to a
 // free cell is always such a cell), kept as the maximum over the stamps.
 void PerceivedMap::build_costs() {
-  const double res = raw_.resolution();
   const double outer = radius_ + layer_.radius;
-  const int reach = static_cast<int>(std::ceil(outer / res + 0.5));
-  for (int dr = -reach; dr <= reach; ++dr) {
-    for (int dc = -reach; dc <= reach; ++dc) {
-      const double dx = std::max(0.0, std::abs(dc) - 0.5) * res;
-      const double dy = std::max(0.0, std::abs(dr) - 0.5) * res;
-      const double d = std::sqrt(dx * dx + dy * dy);
-      if (d <= radius_ || d > outer) continue;
-      const double q = std::round(252.0 * std::exp(-layer_.scaling * (d - radius_)));
-      if (q >= 1.0) cost_kernel_.push_back({dr, dc, static_cast<std::uint8_t>(q)});
-    }
-  }
+  for_kernel_offsets(outer, raw_.resolution(), [&](int dr, int dc, double d2) {
+    const double d = std::sqrt(d2);
+    if (d <= radius_ || d > outer) return;
+    const double q = std::round(252.0 * std::exp(-layer_.scaling * (d - radius_)));
+    if (q >= 1.0) cost_kernel_.push_back({dr, dc, static_cast<std::uint8_t>(q)});
+  });
   costs_.assign(raw_.size(), 0);
   raised_mark_.assign(raw_.size(), 0);
   const int rows = raw_.rows();
@@ -110,16 +119,10 @@ void PerceivedMap::build_cspace(const World& world) {
   }
   // Offsets whose centre is within `radius` of the square of cell (0, 0): the exact c-space of a
   // sensed box covering one cell (the same rule as OccupancyGrid::inflated).
-  const double res = raw_.resolution();
-  const int reach = static_cast<int>(std::ceil(radius_ / res + 0.5));
   const double r2 = radius_ * radius_ * (1.0 + 1e-12);
-  for (int dr = -reach; dr <= reach; ++dr) {
-    for (int dc = -reach; dc <= reach; ++dc) {
-      const double dx = std::max(0.0, std::abs(dc) - 0.5) * res;
-      const double dy = std::max(0.0, std::abs(dr) - 0.5) * res;
-      if (dx * dx + dy * dy <= r2) kernel_.emplace_back(dr, dc);
-    }
-  }
+  for_kernel_offsets(radius_, raw_.resolution(), [&](int dr, int dc, double d2) {
+    if (d2 <= r2) kernel_.emplace_back(dr, dc);
+  });
 }
 
 void PerceivedMap::add_sensed_box(const Cell& c, const Vec2& hit, const Footprint& footprint,

@@ -51,6 +51,7 @@ add_library(chairnav
   cpp/src/safety_stop.cpp
   cpp/src/recovery.cpp
   cpp/src/refined_path.cpp
+  cpp/src/path_tracker.cpp
   cpp/src/navigator_core.cpp
   cpp/src/navigator.cpp
   cpp/src/footprint_search.cpp

@@ -125,6 +125,8 @@ py::dict samples_dict(const std::vector<NavSample>& s) {
   auto* wip = wi.mutable_data();
   py::array_t<bool> stop(static_cast<py::ssize_t>(n));
   auto* stopp = stop.mutable_data();
+  py::array_t<bool> tracked(static_cast<py::ssize_t>(n));
+  auto* trackedp = tracked.mutable_data();
   for (std::size_t k = 0; k < n; ++k) {
     t[k] = s[k].t;
     x[k] = s[k].pose.x;
@@ -136,6 +138,7 @@ py::dict samples_dict(const std::vector<NavSample>& s) {
     wy[k] = s[k].waypoint.y();
     wip[k] = s[k].waypoint_index;
     stopp[k] = s[k].safety_stop;
+    trackedp[k] = s[k].tracked;
     cl[k] = s[k].clearance;
     lt[k] = s[k].local_time;
     gt[k] = s[k].global_time;
@@ -156,6 +159,7 @@ py::dict samples_dict(const std::vector<NavSample>& s) {
   d["global_compute_time"] = to_array(gt);
   d["compute_time"] = to_array(ct);
   d["safety_stop"] = stop;
+  d["tracked"] = tracked;
   py::list rec;  // the recovery behaviour of each step: "none", "replan", "pivot", ...
   for (const NavSample& sample : s) rec.append(to_string(sample.recovery));
   d["recovery"] = rec;
@@ -420,6 +424,8 @@ or its centre lies within inflation_radius of one (exact distances); the automat
           "way-point steered to (x, y) [m]")
       .def_readonly("waypoint_index", &NavStep::waypoint_index)
       .def_readonly("safety_stop", &NavStep::safety_stop)
+      .def_readonly("tracked", &NavStep::tracked,
+                    "the navigator tracked the refined path itself (a tight passage, a pivot)")
       .def_property_readonly(
           "recovery", [](const NavStep& s) { return std::string(to_string(s.recovery)); },
           "'none', 'replan', 'pivot', 'reverse' or 'wait'")
@@ -638,7 +644,8 @@ The records as numpy arrays, one entry per control step plus the final state: t 
 theta [rad], v [m/s], w [rad/s] (the command applied from t on), waypoint_x, waypoint_y [m],
 waypoint_index, clearance to the true world [m], local_compute_time, global_compute_time and their
 sum compute_time [s] (NaN for the final state), safety_stop (bool: the command was replaced by the
-safety stop).)doc")
+safety stop), tracked (bool: the navigator tracked the refined path itself, through a tight passage
+or a pivot, instead of asking the local planner).)doc")
       .def_property_readonly(
           "initial_plan", when_idle([](const Navigator& n) { return plan_dict(n.initial_plan()); }),
           "The plan on the prior map: dict t, path (K, 2) cells, waypoints (M, 2) [m], "

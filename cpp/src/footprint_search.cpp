@@ -234,10 +234,11 @@ bool FootprintSearch::hits(double x, double y, double c, double s, double margin
   return q < 0 ? hits_rows(x, y, c, s, margin) : q == 1;
 }
 
-bool FootprintSearch::collides(const Pose2& pose) const {
+bool FootprintSearch::collides(const Pose2& pose, double margin) const {
   pose.validate("pose");
+  require_non_negative(margin, "margin");
   grid();  // throws without a grid
-  return hits(pose.x, pose.y, std::cos(pose.theta), std::sin(pose.theta), 0.0);
+  return hits(pose.x, pose.y, std::cos(pose.theta), std::sin(pose.theta), margin);
 }
 
 bool FootprintSearch::fits_heading_at(int row, int col, int k) const {

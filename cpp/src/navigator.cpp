@@ -84,7 +84,9 @@ struct Navigator::Impl {
     // (Unicycle::step keeps normal driving at v >= 0).
     const Command cmd = next.command;
     NavSample s = sample_now(cmd);
+    s.waypoint = next.waypoint;  // what the command steered to (a carrot when following a path)
     s.safety_stop = next.safety_stop;
+    s.tracked = next.tracked;
     s.recovery = next.recovery;
     s.local_time = next.local_time;
     s.global_time = next.global_time;

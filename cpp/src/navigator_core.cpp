@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "chairnav/errors.hpp"
+#include "chairnav/path_tracker.hpp"
 #include "chairnav/planner_registry.hpp"
 #include "chairnav/safety_stop.hpp"
 
@@ -46,6 +47,8 @@ void NavigatorParams::validate() const {
   CostLayer{cost_weight, cost_scaling_factor, cost_radius}.validate();
   recovery_params().validate();
   RefinementParams{refine_path, refine_horizon, lookahead, fine_grid_resolution}.validate();
+  require_non_negative(tight_clearance, "tight_clearance");
+  TrackerParams{tight_speed}.validate();
   smoother.validate();
 }
 
@@ -177,16 +180,20 @@ struct NavigatorCore::Impl {
                                  np.lookahead, np.fine_grid_resolution}),
         recovery(np.recovery_params(), fp, np.dt),
         smoother(np.smoother),
-        pose(start) {}
+        pose(start) {
+    tracker.speed = np.tight_speed;
+  }
 
   std::string where() const { return point_str(pose.position()); }
   std::string to_goal() const {
     return format_number((goal - pose.position()).norm()) + " m from the goal";
   }
 
-  // The way left to the goal along the plan [m]: to the current way-point, then way-point to
-  // way-point (progress is shortening it).
+  // The way left to the goal along the plan [m] (progress is shortening it): along the refined
+  // path when there is one (its pivots count), else to the current way-point, then way-point to
+  // way-point. Every new plan rebases the measure.
   double remaining() const {
+    if (refined.valid()) return refined.remaining();
     const auto& wps = global.waypoints();
     if (wps.empty()) return (goal - pose.position()).norm();
     const int i = global.waypoint_index();
@@ -200,12 +207,33 @@ struct NavigatorCore::Impl {
   void replan() {
     const bool found = global.replan(pose, t);
     planner->reset();
+    footprint_only = false;
+    if (!found) no_grid_path("perceived");
     recovery.rebase(remaining());
-    if (!found) {
-      status = NavStatus::NoPath;
-      reason = "no path on the perceived map from " + where() + " to the goal";
+  }
+
+  // D* Lite found no way on its inflated grid. That grid is conservative: a cell is lethal when
+  // any heading would touch, and the raster closes gaps a little wider than the chair. So the
+  // run ends no_path only when the footprint search, with the chair's true outline on the
+  // perceived map, finds no way to the goal either; else the chair follows that search's path.
+  void no_grid_path(const char* which) {
+    if (refined.active() && search_to_goal()) {
+      footprint_only = true;
+      return;
+    }
+    status = NavStatus::NoPath;
+    reason = "no path on the " + std::string(which) + " map from " +
+             (std::string(which) == "prior" ? "the start " : "") + where() + " to the goal";
+    if (refined.active()) {
+      reason += " (the footprint search finds none either: " + refined.last().reason + ")";
     }
   }
+  bool search_to_goal() { return refined.refine(pose, {pose.position(), goal}, goal); }
+  bool footprint_only{false};  // following a footprint path to the goal that D* Lite lacks
+
+  // The local planner's target without a refined path: the current way-point (the goal
+  // when D* Lite has none).
+  Vec2 waypoint() const { return global.waypoints().empty() ? goal : global.current(); }
 
   // The D* Lite path from the cell nearest the chair on, as cell centres [m]; its cells in `ahead`.
   std::vector<Vec2> path_ahead(std::vector<Cell>& ahead) const {
@@ -235,7 +263,19 @@ struct NavigatorCore::Impl {
   // global path re-planned and the refinement tried again (three rounds at most). Without a
   // refined path the local planner follows the way-points, as without refinement.
   void refine() {
-    if (!refined.active() || status != NavStatus::Running || global.path().empty()) return;
+    if (!refined.active() || status != NavStatus::Running) return;
+    if (footprint_only) {
+      if (!search_to_goal()) {
+        status = NavStatus::NoPath;
+        reason = "no path for the chair's footprint from " + where() + " to the goal (" +
+                 refined.last().reason + ")";
+      }
+    } else if (!global.path().empty()) {
+      search_ahead();
+    }
+    recovery.rebase(remaining());
+  }
+  void search_ahead() {
     std::vector<Cell> ahead;
     for (int round = 0; round < 3; ++round) {
       const std::vector<Vec2> pts = path_ahead(ahead);
@@ -268,6 +308,7 @@ struct NavigatorCore::Impl {
     const bool affected = global.learn(fresh, raised, pose);
     const bool refined_blocked = refined.add_obstacles(sensed);
     if (affected) replan();
+    if (refined_blocked) recovery.rebase(remaining());
     if (affected || refined_blocked) refine();
     return seconds_since(t0);
   }
@@ -347,9 +388,11 @@ struct NavigatorCore::Impl {
     }
     Command cmd;
     Command rc;
-    // Path following: the carrot on the refined path, else the current way-point.
-    const Vec2 target =
-        params.follow_refined_path && refined.valid() ? refined.carrot(pose) : global.current();
+    // Path following: the carrot on the refined path (or a pivot it makes here), else the
+    // current way-point.
+    const Steer how = steer();
+    const PathReference& ref = how.ref;
+    const Vec2 target = ref.carrot;
     if (recovery.active() != RecoveryKind::None &&
         recovery.command(pose, target, past, map.perceived(), t, rc)) {
       // 4a. A recovery drives: its own collision checks, the chair's limits.
@@ -359,7 +402,20 @@ struct NavigatorCore::Impl {
       // 4b. The local planner toward the current way-point, among the perceived obstacles;
       // the chair's limits, then the bumper.
       const auto t0 = Clock::now();
-      const Command desired = planner->compute({pose, last_command}, target, map.perceived());
+      Command desired;
+      if (ref.pivot) {
+        desired = pivot_command(ref.turn);
+      } else if (how.track) {
+        // Room to turn toward the carrot on the spot is looked up only when the tracker would.
+        const Vec2 d = target - pose.position();
+        const double to = std::atan2(d.y(), d.x());
+        const double bearing = angle_difference(to, pose.theta);
+        const bool turn_free = std::abs(bearing) > tracker.align && pivot_clear(bearing);
+        desired = track_path(pose, target, ref.stop, turn_free, tracker, params.limits);
+      } else {
+        desired = planner->compute({pose, last_command}, target, map.perceived());
+      }
+      out.tracked = ref.pivot || how.track;
       out.local_time = seconds_since(t0);
       cmd = unicycle.limit(desired, last_command, params.dt);
       if (params.smooth_velocity)
@@ -381,6 +437,81 @@ struct NavigatorCore::Impl {
   }
 
   RecoveryKind last_recovery{RecoveryKind::None};
+  TrackerParams tracker;
+  std::size_t pivot_retry_{static_cast<std::size_t>(-1)};  // searches() after the last retry
+
+  // What drives this step and toward what: the local planner to the carrot on the refined path
+  // (or the way-point), the tracker through a tight passage, or a pivot the path makes where the
+  // chair is (the rotation shim: every local planner would rather arc than turn on the spot).
+  // A pivot is kept only when the outline has room to turn here; else the search runs once
+  // more from the actual pose, whose path then turns where it can.
+  struct Steer {
+    PathReference ref;
+    bool track{false};
+  };
+  Steer steer() {
+    Steer out;
+    out.ref.carrot = waypoint();
+    if (!refined.valid()) return out;
+    refined.follow(pose);  // the pose nearest the chair, for tight() and remaining()
+    const bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, 1.0);
+    if (!tight && !params.follow_refined_path && !footprint_only) return out;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      out.ref = tight ? refined.follow(pose, tracker.lookahead) : refined.follow(pose);
+      out.track = tight;
+      if (!out.ref.pivot || pivot_clear(out.ref.turn)) return out;
+      if (attempt > 0 || pivot_retry_ == refined.searches()) break;
+      refine();
+      pivot_retry_ = refined.searches();
+      if (!refined.valid()) {
+        out = Steer{};
+        out.ref.carrot = waypoint();
+        return out;
+      }
+    }
+    out.ref.pivot = false;
+    return out;
+  }
+
+  // Room for the chair to turn by `turn` [rad] (signed) where it stands: the exact outline
+  // against the perceived obstacles (the bumper's world; the search's raster is a cell coarser),
+  // at poses close enough apart that each keeping 1 cm clear proves the sweep (no point moves
+  // 2 cm between two); where it stands it need only be free (it may turn away from a wall). An
+  // approved turn stays approved while the chair makes it at that spot.
+  bool pivot_clear(double turn) {
+    // The rest of an approved turn was part of the sweep checked (the heading moved along it).
+    const bool same =
+        approved_search_ == refined.searches() && (pose.position() - approved_at_).norm() < 0.01 &&
+        turn * approved_turn_ > 0.0 && std::abs(turn) <= std::abs(approved_turn_) + 1e-9;
+    if (same) return true;
+    constexpr double kMargin = 0.01;
+    const World& world = map.perceived();
+    const double rho = footprint.bounding_radius();
+    const int steps =
+        std::max(1, static_cast<int>(std::ceil(std::abs(turn) * rho / (2.0 * kMargin))));
+    if (world.collides(footprint, pose)) return false;
+    for (int i = 1; i <= steps; ++i) {
+      const Pose2 q(pose.x, pose.y, pose.theta + turn * i / steps);
+      if (world.clearance(footprint, q) <= kMargin) return false;
+    }
+    approved_search_ = refined.searches();
+    approved_at_ = pose.position();
+    approved_turn_ = turn;
+    return true;
+  }
+  std::size_t approved_search_{static_cast<std::size_t>(-1)};
+  Vec2 approved_at_{0.0, 0.0};
+  double approved_turn_{0.0};
+
+  // Turning on the spot by `error` [rad] (signed): at most the pivot rate, slowing so that the
+  // angular acceleration limit can stop it there.
+  Command pivot_command(double error) const {
+    const UnicycleLimits& l = params.limits;
+    const double rate =
+        std::min({refined.params().pivot_rate, l.max_angular_velocity, std::abs(error) / params.dt,
+                  std::sqrt(2.0 * l.max_angular_acceleration * std::abs(error))});
+    return {0.0, error >= 0.0 ? rate : -rate};
+  }
 };
 
 NavigatorCore::NavigatorCore(const World& known, const Aabb2& bounds, double resolution,
@@ -400,10 +531,10 @@ NavigatorCore::NavigatorCore(const World& known, const Aabb2& bounds, double res
   Impl& m = *impl_;
   m.planner->reset();
   if (params.use_global_planner && !m.global.plan_initial(m.pose, 0.0)) {
-    m.status = NavStatus::NoPath;
-    m.reason = "no path on the prior map from the start " + m.where() + " to the goal";
+    m.no_grid_path("prior");
+  } else {
+    m.refine();
   }
-  m.refine();
 }
 
 NavigatorCore::~NavigatorCore() = default;

@@ -3,16 +3,25 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <unordered_set>
 
 #include "chairnav/errors.hpp"
 
 namespace chairnav {
 
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}  // namespace
+
 void RefinementParams::validate() const {
   require_positive(horizon, "refine_horizon");
   require_positive(lookahead, "lookahead");
   require_positive(max_resolution, "fine_grid_resolution");
+  require_non_negative(pivot_threshold, "pivot_threshold");
+  require_non_negative(pivot_reach, "pivot_reach");
+  require_positive(pivot_rate, "pivot_rate");
+  require_non_negative(pivot_done, "pivot_done");
 }
 
 RefinedPath::RefinedPath(const Footprint& footprint, const OccupancyGrid& prior,
@@ -44,21 +53,48 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
   Vec2 target = goal;
   ends_at_goal_ = true;
   double s = 0.0;
+  std::size_t end = path.size();
   for (std::size_t k = 1; k < path.size(); ++k) {
     s += (path[k] - path[k - 1]).norm();
     if (s >= params_.horizon && k + 1 < path.size()) {
       target = path[k];
       ends_at_goal_ = false;
+      end = k;
       break;
     }
   }
+  tail_ = 0.0;
+  for (std::size_t k = end; k + 1 < path.size(); ++k) tail_ += (path[k + 1] - path[k]).norm();
   ++searches_;
   last_ = search_.plan(pose, target);
+  if (!last_.found && last_.reason.rfind("start pose", 0) == 0) {
+    // The raster blocks whole cells, so a chair a few centimetres from an obstacle can overlap
+    // its cell, or come within the sweep margin of one: search from the nearest pose a little
+    // way off that keeps the margin instead (the tracker steers back onto the path from where
+    // the chair really is).
+    const double margin = search_.params().sweep_margin;
+    for (double d : {0.03, 0.06, 0.1, 0.15}) {
+      bool found = false;
+      for (int i = 0; i < 8 && !found; ++i) {
+        const double a = pose.theta + kPi + i * kPi / 4.0;  // straight back first
+        const Pose2 from(pose.x + d * std::cos(a), pose.y + d * std::sin(a), pose.theta);
+        if (search_.collides(from, margin)) continue;
+        last_ = search_.plan(from, target);
+        found = true;
+      }
+      if (found) break;
+    }
+  }
   valid_ = last_.found;
   near_ = 0;
+  pivot_at_ = static_cast<std::size_t>(-1);
   along_.assign(last_.poses.size(), 0.0);
+  turned_.assign(last_.poses.size(), 0.0);
   for (std::size_t k = 1; k < last_.poses.size(); ++k) {
-    along_[k] = along_[k - 1] + (last_.poses[k].position() - last_.poses[k - 1].position()).norm();
+    const Pose2& a = last_.poses[k - 1];
+    const Pose2& b = last_.poses[k];
+    along_[k] = along_[k - 1] + (b.position() - a.position()).norm();
+    turned_[k] = turned_[k - 1] + std::abs(angle_difference(b.theta, a.theta));
   }
   return valid_;
 }
@@ -106,26 +142,124 @@ std::vector<Cell> RefinedPath::impassable(const std::vector<Cell>& path) const {
   return out;
 }
 
-Vec2 RefinedPath::carrot(const Pose2& pose) {
+namespace {
+
+// Poses of a pivot on the spot share their position exactly (the search adds no offset).
+bool same_spot(const Pose2& a, const Pose2& b) {
+  return (a.position() - b.position()).squaredNorm() < 1e-18;
+}
+
+// How much a heading error weighs against a position error when finding the pose nearest the
+// chair [m/rad]: enough to tell apart the poses of a pivot, little against a metre of path.
+constexpr double kHeadingScale = 0.3;
+
+}  // namespace
+
+PathReference RefinedPath::follow(const Pose2& pose, double lookahead) {
+  PathReference ref;
+  ref.carrot = goal_;
   const auto& poses = last_.poses;
-  if (!valid_ || poses.empty()) return goal_;
+  if (!valid_ || poses.empty()) return ref;
   // The nearest pose, searched forward from the last one over a bounded stretch (a path that
   // doubles back must not pull the carrot back).
   const Vec2 p = pose.position();
+  auto gap = [&](std::size_t k) {
+    const double a = kHeadingScale * angle_difference(poses[k].theta, pose.theta);
+    return (poses[k].position() - p).squaredNorm() + a * a;
+  };
   std::size_t best = near_;
-  double best_d = (poses[near_].position() - p).squaredNorm();
+  double best_d = gap(near_);
   for (std::size_t k = near_ + 1; k < poses.size() && along_[k] <= along_[near_] + 2.0; ++k) {
-    const double d = (poses[k].position() - p).squaredNorm();
+    const double d = gap(k);
     if (d < best_d) {
       best_d = d;
       best = k;
     }
   }
   near_ = best;
-  const double want = along_[near_] + params_.lookahead;
-  if (want >= along_.back()) return ends_at_goal_ ? goal_ : poses.back().position();
-  const auto it = std::lower_bound(along_.begin() + static_cast<long>(near_), along_.end(), want);
-  return poses[static_cast<std::size_t>(it - along_.begin())].position();
+  const std::size_t n = poses.size();
+  const double want = along_[near_] + lookahead;
+  // Walk ahead to the look-ahead point, stopping at a pivot the chair has not yet made.
+  std::size_t k = near_;
+  while (k + 1 < n && along_[k + 1] <= want) {
+    if (!same_spot(poses[k], poses[k + 1])) {
+      ++k;
+      continue;
+    }
+    std::size_t first = k;  // the whole pivot, also when the chair is in the middle of it
+    while (first > 0 && same_spot(poses[first - 1], poses[k])) --first;
+    std::size_t last = k;
+    while (last + 1 < n && same_spot(poses[last + 1], poses[k])) ++last;
+    // The pivot's size, and what is left of it: signed, for the path may turn the long way
+    // round (the short way can be blocked).
+    const std::size_t from = std::max(first, std::min(near_, last));
+    double turn = 0.0;
+    double left = angle_difference(poses[from].theta, pose.theta);
+    for (std::size_t j = first; j < last; ++j) {
+      const double d = angle_difference(poses[j + 1].theta, poses[j].theta);
+      turn += std::abs(d);
+      if (j >= from) left += d;
+    }
+    if (turn >= params_.pivot_threshold && std::abs(left) > params_.pivot_done) {
+      ref.carrot = poses[k].position();
+      ref.stop = (p - ref.carrot).norm();
+      if (ref.stop <= params_.pivot_reach) {
+        ref.pivot = true;
+        ref.heading = poses[last].theta;
+        ref.turn = left;
+        if (pivot_at_ != first) {
+          pivot_at_ = first;
+          ++pivots_;
+        }
+      }
+      return ref;
+    }
+    k = last;
+  }
+  if (ends_at_goal_)
+    ref.stop = along_.back() - along_[near_] + (poses[near_].position() - p).norm();
+  if (want >= along_.back()) {
+    ref.carrot = ends_at_goal_ ? goal_ : poses.back().position();
+    return ref;
+  }
+  const auto it = std::lower_bound(along_.begin() + static_cast<long>(k), along_.end(), want);
+  ref.carrot = poses[static_cast<std::size_t>(it - along_.begin())].position();
+  return ref;
+}
+
+double RefinedPath::remaining() const {
+  if (!valid_) return std::numeric_limits<double>::infinity();
+  return along_.back() - along_[near_] + kHeadingScale * (turned_.back() - turned_[near_]) + tail_;
+}
+
+bool RefinedPath::tight(double margin, double behind, double ahead) const {
+  if (!valid_) return false;
+  const auto& poses = last_.poses;
+  const double from = along_[near_] - behind;
+  const double to = along_[near_] + ahead;
+  std::size_t k = near_;
+  while (k > 0 && along_[k - 1] >= from) --k;
+  for (; k < poses.size() && along_[k] <= to; ++k) {
+    if (search_.collides(poses[k], margin)) return true;
+  }
+  return false;
+}
+
+bool RefinedPath::pivot_free(const Pose2& pose, double turn) const {
+  if (!active_ || !std::isfinite(turn)) return false;
+  const double margin = search_.params().sweep_margin;
+  // No point of the footprint moves more than rho * dtheta: checks 2 * margin / rho apart, each
+  // with the footprint grown by the margin, cover the whole turn. The pose where the chair
+  // stands need only be free (a chair close to a post may turn away from it), as the search
+  // checks its own pivots.
+  const double rho = search_.footprint().bounding_radius() + margin;
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) * rho / (2.0 * margin))));
+  if (search_.collides(pose)) return false;
+  for (int i = 1; i <= steps; ++i) {
+    const Pose2 q(pose.x, pose.y, pose.theta + turn * i / steps);
+    if (search_.collides(q, margin)) return false;
+  }
+  return true;
 }
 
 bool RefinedPath::needs_refresh(const Pose2& pose, double off_path) const {

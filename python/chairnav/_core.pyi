@@ -2561,7 +2561,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, lookahead, fine_grid_resolution, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2800,6 +2800,30 @@ class NavigatorParams:
     def switch_on_line_of_sight(self, arg1: typing.Any) -> None:
         ...
     @property
+    def tight_clearance(self) -> float:
+        """
+        a passage is tight where the path's outline comes this close to an obstacle [m]
+        """
+    @tight_clearance.setter
+    def tight_clearance(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tight_speed(self) -> float:
+        """
+        top speed in a tight passage [m/s]
+        """
+    @tight_speed.setter
+    def tight_speed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def track_tight(self) -> bool:
+        """
+        track the refined path through tight passages instead of the local planner
+        """
+    @track_tight.setter
+    def track_tight(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def use_global_planner(self) -> bool:
         """
         False: the goal is the only way-point
@@ -2893,6 +2917,11 @@ class NavStep:
     @property
     def status(self) -> str:
         ...
+    @property
+    def tracked(self) -> bool:
+        """
+        the navigator tracked the refined path itself (a tight passage, a pivot)
+        """
     @property
     def waypoint(self) -> tuple[float, float]:
         """
@@ -3039,7 +3068,8 @@ class Navigator:
         theta [rad], v [m/s], w [rad/s] (the command applied from t on), waypoint_x, waypoint_y [m],
         waypoint_index, clearance to the true world [m], local_compute_time, global_compute_time and their
         sum compute_time [s] (NaN for the final state), safety_stop (bool: the command was replaced by the
-        safety stop).
+        safety stop), tracked (bool: the navigator tracked the refined path itself, through a tight passage
+        or a pivot, instead of asking the local planner).
         """
     def step(self) -> str:
         """

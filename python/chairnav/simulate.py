@@ -415,6 +415,9 @@ def simulate(scn: Any, planner: str = "pso", seed: int = 0, **overrides: Any) ->
         metrics={
             **nav.metrics().as_dict(),
             "safety_stops": int(np.count_nonzero(s["safety_stop"])),
+            # The share of control steps the navigator tracked the refined path itself (tight
+            # passages, pivots) instead of the local planner.
+            "tracked_fraction": float(np.mean(s["tracked"][:-1])) if len(s["t"]) > 1 else 0.0,
             "recoveries": int(nav.recoveries),
             "reversals": int(nav.reversals),
             "reversed_distance": float(nav.reversed_distance),

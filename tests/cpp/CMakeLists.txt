@@ -21,6 +21,7 @@ set(CHAIRNAV_TEST_UNITS
   planner_registry
   recovery
   refined_path
+  path_tracker
   footprint_search
 )
 

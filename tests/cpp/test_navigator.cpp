@@ -535,3 +535,63 @@ TEST(Navigator, SensedBoxesNeverOverlapTheChairWhereItStands) {
   EXPECT_GT(seen, 0u);
   EXPECT_TRUE(small);
 }
+
+namespace chairnav {
+namespace {
+
+// A known wall across y = 0.5 with a door of `door` [m] centred on x = 0.
+World door_world(double door) {
+  World w;
+  const double half = 0.5 * door;
+  w.add_box({-3.5 - half, 0.5}, {7.0, 0.2});
+  w.add_box({3.5 + half, 0.5}, {7.0, 0.2});
+  return w;
+}
+
+NavigatorParams fine_params() {
+  NavigatorParams p = nav_params(120.0);
+  p.goal_tolerance = 0.3;
+  return p;
+}
+
+TEST(Navigator, TracksTheFootprintPathThroughATightDoor) {
+  // The 1.1 x 0.7 m chair starts facing away from a 0.9 m door: the footprint path pivots,
+  // swings wide and passes the door straight; the pursuit planner (which ignores obstacles)
+  // drives only in the open, the tracker through the door.
+  const World w = door_world(0.9);
+  Navigator nav(w, kBounds, 0.05, Footprint::rectangle(), Pose2(-2.0, -2.5, kPi), {0.5, 3.0},
+                std::make_unique<PursuitPlanner>(), sensor(), fine_params());
+  EXPECT_EQ(nav.run(), NavStatus::Reached) << nav.core().reason();
+  std::size_t tracked = 0;
+  double min_y_tracked = 1e9;
+  for (const NavSample& s : nav.samples()) {
+    if (!s.tracked) continue;
+    ++tracked;
+    min_y_tracked = std::min(min_y_tracked, std::abs(s.pose.y - 0.5));
+  }
+  EXPECT_GT(tracked, 0u);
+  EXPECT_LT(min_y_tracked, 0.1);  // it was tracking in the door itself
+  expect_within_limits(nav);
+  for (const NavSample& s : nav.samples()) EXPECT_GT(s.clearance, 0.0);
+}
+
+TEST(Navigator, NoPathOnTheInflatedGridIsCheckedWithTheTrueOutline) {
+  // An inflation radius wider than half the door closes it for D* Lite, but the chair's outline
+  // passes: the chair follows the footprint search's path.
+  NavigatorParams p = fine_params();
+  p.inflation_radius = 0.5;
+  Navigator wide(door_world(0.9), kBounds, 0.05, Footprint::rectangle(), Pose2(0.0, -2.0, kPi / 2),
+                 {0.0, 2.5}, std::make_unique<PursuitPlanner>(), sensor(), p);
+  EXPECT_EQ(wide.run(), NavStatus::Reached) << wide.core().reason();
+  // A door narrower than the chair: no_path, and the reason says the outline search agrees.
+  Navigator narrow(door_world(0.6), kBounds, 0.05, Footprint::rectangle(),
+                   Pose2(0.0, -2.0, kPi / 2), {0.0, 2.5}, std::make_unique<PursuitPlanner>(),
+                   sensor(), p);
+  EXPECT_EQ(narrow.core().status(), NavStatus::NoPath);
+  EXPECT_NE(narrow.core().reason().find("the footprint search finds none either"),
+            std::string::npos)
+      << narrow.core().reason();
+}
+
+}  // namespace
+}  // namespace chairnav

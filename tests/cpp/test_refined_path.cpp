@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -110,6 +111,91 @@ TEST(RefinedPath, ObstaclesOnThePathAheadInvalidateItAndOthersDoNot) {
   EXPECT_TRUE(refined.valid());
   EXPECT_TRUE(refined.add_obstacles({g.world_to_cell({4.5, 1.5})}));  // on the path ahead
   EXPECT_FALSE(refined.valid());
+}
+
+TEST(RefinedPath, APivotOnThePathIsMadeWhereThePathMakesIt) {
+  // Facing away from the gap: the path starts by turning on the spot.
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  const Pose2 start(1.0, 1.5, 3.0);
+  ASSERT_TRUE(refined.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
+  const PathReference ref = refined.follow(start);
+  ASSERT_TRUE(ref.pivot);
+  EXPECT_EQ(ref.carrot, start.position());
+  EXPECT_EQ(ref.stop, 0.0);
+  // The signed turn ends at the pivot's last heading, and the outline has room for it.
+  EXPECT_NEAR(angle_difference(wrap_angle(start.theta + ref.turn), ref.heading), 0.0, 1e-9);
+  EXPECT_GE(std::abs(ref.turn), RefinementParams{}.pivot_threshold);
+  EXPECT_TRUE(refined.pivot_free(start, ref.turn));
+  // Turned most of the way: still pivoting, by what is left.
+  const Pose2 half(start.x, start.y, wrap_angle(start.theta + 0.5 * ref.turn));
+  const PathReference mid = refined.follow(half);
+  ASSERT_TRUE(mid.pivot);
+  EXPECT_NEAR(mid.turn, 0.5 * ref.turn, 1e-6);
+  // Turned: the carrot runs ahead along the path, and the way left is shorter.
+  const double before = refined.remaining();
+  const Pose2 turned(start.x, start.y, ref.heading);
+  const PathReference after = refined.follow(turned);
+  EXPECT_FALSE(after.pivot);
+  EXPECT_GT((after.carrot - start.position()).norm(), 0.5);
+  EXPECT_LT(refined.remaining(), before - 0.3 * 0.5 * std::abs(ref.turn) + 1e-9);
+}
+
+TEST(RefinedPath, TheWayLeftShrinksAlongThePath) {
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  ASSERT_TRUE(refined.refine({0.8, 1.5, 0.4}, centres(g, straight_path(g)), {5.5, 1.5}));
+  double last = std::numeric_limits<double>::infinity();
+  for (const Pose2& pose : refined.poses()) {
+    refined.follow(pose);
+    EXPECT_LE(refined.remaining(), last + 1e-9);
+    last = refined.remaining();
+  }
+  EXPECT_NEAR(last, 0.0, 1e-9);  // the path ends at the goal: nothing beyond it
+}
+
+TEST(RefinedPath, TightOnlyNearTheGap) {
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  ASSERT_TRUE(refined.refine({0.8, 1.5, 0.0}, centres(g, straight_path(g)), {5.5, 1.5}));
+  FootprintSearch check(Footprint::rectangle());
+  check.set_grid(g);
+  bool seen_tight = false;
+  for (const Pose2& pose : refined.poses()) {
+    refined.follow(pose);
+    const bool tight = refined.tight(0.15, 0.3, 1.0);
+    // Tight exactly when some pose of the path within the window comes that close.
+    bool expect = false;
+    for (const Pose2& q : refined.poses()) {
+      const double ds = q.x - pose.x;  // the path runs along +x here
+      if (ds >= -0.3 - 0.2 && ds <= 1.0 + 0.2 && check.collides(q, 0.15)) expect = true;
+    }
+    if (!expect) {
+      EXPECT_FALSE(tight) << pose.x;
+    }
+    if (std::abs(pose.x - 2.7) < 0.3) {
+      EXPECT_TRUE(tight) << pose.x;  // the nose in the gap
+    }
+    seen_tight = seen_tight || tight;
+  }
+  EXPECT_TRUE(seen_tight);
+  // At the start, 2 m from the wall: open.
+  refined.refine({0.8, 1.5, 0.0}, centres(g, straight_path(g)), {5.5, 1.5});
+  refined.follow({0.8, 1.5, 0.0});
+  EXPECT_FALSE(refined.tight(0.15, 0.3, 1.0));
+}
+
+TEST(RefinedPath, NoRoomToPivotBesideAWall) {
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  // Nose 0.1 m short of the wall, beside the gap: turning sweeps the front corners into it.
+  const Pose2 pose(2.0, 0.6, 0.0);
+  EXPECT_FALSE(refined.pivot_free(pose, 1.5));
+  EXPECT_FALSE(refined.pivot_free(pose, -1.5));
+  // In the open middle of the room it has room either way, and for no turn at all.
+  EXPECT_TRUE(refined.pivot_free({1.2, 1.5, 0.0}, 3.0));
+  EXPECT_TRUE(refined.pivot_free({1.2, 1.5, 0.0}, -3.0));
+  EXPECT_TRUE(refined.pivot_free({1.2, 1.5, 0.0}, 0.0));
 }
 
 TEST(RefinedPath, CoarseGridsAreLeftAlone) {

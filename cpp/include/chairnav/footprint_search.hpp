@@ -94,9 +94,9 @@ class FootprintSearch {
   /// an out-of-grid cell throws InvalidArgument (and nothing changes).
   void update_cells(const std::vector<Cell>& cells);
 
-  /// True iff the footprint at `pose` overlaps a blocked cell square (closed sets) or leaves the
-  /// grid. Exact-conservative: never false for an overlapping pose.
-  bool collides(const Pose2& pose) const;
+  /// True iff the footprint at `pose`, grown by `margin` [m], overlaps a blocked cell square
+  /// (closed sets) or leaves the grid. Exact-conservative: never false for an overlapping pose.
+  bool collides(const Pose2& pose, double margin = 0.0) const;
   /// Whether some heading bin k (heading k * 2 pi / headings) places the footprint with its axle
   /// at the centre of cell `c` collision-free. Throws InvalidArgument for a cell outside the grid.
   bool fits_some_heading(const Cell& c) const;

@@ -83,16 +83,27 @@ struct NavigatorParams {
   /// Footprint-aware refinement (refined_path.hpp): a Hybrid-A* search for the chair's outline
   /// through the next refine_horizon of the D* Lite path, re-run as the chair nears its end,
   /// leaves it or the sensor blocks it. Where the outline cannot pass, the cells where no heading
-  /// fits are blocked for D* Lite and the global path goes around. With follow_refined_path the
-  /// local planner steers to a carrot `lookahead` along the refined path instead of the
-  /// way-points: off by default, because on generated worlds the local planners (which do not
-  /// track a path closely) arrived less often with it (see the README's generated-world table).
-  /// Only on grids of at most fine_grid_resolution.
+  /// fits are blocked for D* Lite and the global path goes around; where D* Lite's conservative
+  /// grid has no way at all, the run ends no_path only if the search finds none to the goal
+  /// either (else the chair follows the search's path). With follow_refined_path the local
+  /// planner steers to a carrot `lookahead` along the refined path instead of the way-points,
+  /// and turns on the spot where the path does: off by default, because tracking the tight
+  /// passages (track_tight) is what gets the chair through, and in the open the way-points ride
+  /// as well (measured on generated worlds, see the README). Only on grids of at most
+  /// fine_grid_resolution.
   bool refine_path{true};
   bool follow_refined_path{false};
   double refine_horizon{7.0};        ///< [m]
   double lookahead{0.8};             ///< [m]
   double fine_grid_resolution{0.1};  ///< [m/cell] costs and refinement only on grids this fine
+  /// Tight passages (path_tracker.hpp): where the refined path's outline, grown by
+  /// tight_clearance, meets an obstacle within 1 m ahead of the chair (or 0.3 m behind), the
+  /// navigator tracks that path itself at up to tight_speed, turning on the spot where it
+  /// pivots, instead of the local planner; the local planner drives everywhere else. Needs the
+  /// refinement (refine_path, a fine grid).
+  bool track_tight{true};
+  double tight_clearance{0.15};  ///< [m]
+  double tight_speed{0.3};       ///< [m/s]
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an
@@ -156,8 +167,11 @@ struct NavStep {
   int waypoint_index{0};    ///< its index in the current way-points
   bool safety_stop{false};  ///< the planner's command was replaced by the safety stop
   RecoveryKind recovery{RecoveryKind::None};  ///< the recovery that gave the command, if any
-  double local_time{0.0};                     ///< the local planner's compute time [s]
-  double global_time{0.0};                    ///< map update and D* Lite time [s]
+  /// The navigator tracked the refined path itself (a tight passage or a pivot on the path)
+  /// instead of asking the local planner.
+  bool tracked{false};
+  double local_time{0.0};   ///< the local planner's compute time [s]
+  double global_time{0.0};  ///< map update and D* Lite time [s]
 };
 
 /// The navigation stack, fed step by step. Not thread-safe (one object, one thread).

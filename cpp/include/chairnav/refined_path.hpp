@@ -5,6 +5,7 @@
 /// way-point to way-point, so that the chair swings wide before a door because the path does).
 
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,28 @@ struct RefinementParams {
   /// Refine only on grids at least this fine [m/cell]: on the paper's 1 m cells the raster is
   /// far coarser than the chair, and the way-points stay as they were.
   double max_resolution{0.1};
+  /// A spot where the path turns on the spot by at least this much is a pivot the chair makes
+  /// there (Nav2's rotation shim): the carrot stops at it, and the chair turns in place once its
+  /// axle is near [rad]. Smaller turns are left to the local planner's steering.
+  double pivot_threshold{0.35};
+  double pivot_reach{0.1};  ///< the chair pivots once its axle is this close to the spot [m]
+  double pivot_rate{0.6};   ///< turn rate of such a pivot, as the recovery pivot [rad/s]
+  double pivot_done{0.05};  ///< the pivot ends this close to the path's heading [rad]
   void validate() const;
+};
+
+/// What the chair tracks on the refined path (RefinedPath::follow).
+struct PathReference {
+  Vec2 carrot{0.0, 0.0};  ///< the point to steer to [m]
+  /// Turn on the spot to `heading` before driving on: the path pivots where the chair is.
+  bool pivot{false};
+  double heading{0.0};  ///< the heading to pivot to [rad] (when `pivot`)
+  /// The turn left to make to it, signed (counter-clockwise positive; the path may turn the long
+  /// way round) [rad] (when `pivot`).
+  double turn{0.0};
+  /// How far the chair is from where the path makes it stop [m]: the pivot the carrot stops at,
+  /// or the goal when the path ends there; infinity otherwise.
+  double stop{std::numeric_limits<double>::infinity()};
 };
 
 /// A refined path and its carrot. Not thread-safe (the search reuses scratch buffers).
@@ -34,6 +56,7 @@ class RefinedPath {
   RefinedPath(const Footprint& footprint, const OccupancyGrid& prior, const RefinementParams& p);
 
   bool active() const { return active_; }
+  const RefinementParams& params() const { return params_; }
   /// A refined path is being followed (the last refine() found one and nothing blocked it).
   bool valid() const { return valid_; }
   /// The last search's outcome.
@@ -49,9 +72,31 @@ class RefinedPath {
   /// Cells of the D* path ahead (within the horizon) where no heading fits the footprint, grown
   /// into the neighbouring free cells of the same gap: truly impassable for the chair's axle.
   std::vector<Cell> impassable(const std::vector<Cell>& path) const;
-  /// The carrot for a chair at `pose` [m]: lookahead along the path past the nearest pose (the
-  /// goal itself once the path ends there). Advances monotonically along the path.
-  Vec2 carrot(const Pose2& pose);
+  /// The reference for a chair at `pose`: the carrot lookahead along the path past the nearest
+  /// pose (nearest in position and heading; the goal itself once the path ends there), cut short
+  /// at the next pivot of at least pivot_threshold, and the pivot itself once the axle is within
+  /// pivot_reach of it (until the heading is within pivot_done of the path's). Advances
+  /// monotonically along the path.
+  PathReference follow(const Pose2& pose) { return follow(pose, params_.lookahead); }
+  /// The same with another look-ahead [m] (the tight-passage tracker's).
+  PathReference follow(const Pose2& pose, double lookahead);
+  /// follow(pose).carrot [m].
+  Vec2 carrot(const Pose2& pose) { return follow(pose).carrot; }
+  /// True when the footprint grown by `margin` [m] meets a blocked cell at a pose of the path
+  /// from `behind` [m] before the pose nearest the chair (as of the last follow()) to `ahead` [m]
+  /// after it: a tight passage, where the chair must keep to the path. False without a path.
+  bool tight(double margin, double behind, double ahead) const;
+  /// The way left to the goal along the path from the pose nearest the chair (as of the last
+  /// follow()) [m]: its arc length, its turning on the spot weighed at 0.3 m/rad (a pivot is
+  /// progress too), then the D* path beyond the search's target. Infinity without a path.
+  double remaining() const;
+  /// True when the footprint turning on the spot at `pose` by `turn` [rad] (signed,
+  /// counter-clockwise positive) stays clear of every cell the search knows blocked: `pose`
+  /// itself free, the turn checked as the search checks its pivots (poses close enough apart,
+  /// the footprint grown by the sweep margin).
+  bool pivot_free(const Pose2& pose, double turn) const;
+  /// Pivots the chair started on the path (follow() returned pivot at a new spot).
+  std::size_t pivots() const { return pivots_; }
   /// The path should be searched again: the chair is near its end (and its end is not the goal)
   /// or has left it by more than `off_path` [m].
   bool needs_refresh(const Pose2& pose, double off_path = 0.4) const;
@@ -65,9 +110,13 @@ class RefinedPath {
   Vec2 goal_{0.0, 0.0};
   FootprintSearch search_;
   FootprintPath last_;
-  std::vector<double> along_;  // arc length of each pose from the path's start [m]
-  std::size_t near_{0};        // index of the pose nearest the chair, last time asked
+  std::vector<double> along_;   // arc length of each pose from the path's start [m]
+  std::vector<double> turned_;  // turning (|dtheta| summed) of each pose from the start [rad]
+  double tail_{0.0};            // the D* path's length beyond the search's target [m]
+  std::size_t near_{0};         // index of the pose nearest the chair, last time asked
   std::size_t searches_{0};
+  std::size_t pivots_{0};
+  std::size_t pivot_at_{static_cast<std::size_t>(-1)};  // pose index of the last pivot counted
 };
 
 }  // namespace chairnav

@@ -8,20 +8,34 @@ import chairnav as cn
 from chairnav import experiments
 
 
+#: Without tracking the footprint path through tight passages (the navigator before it).
+UNTRACKED = {"track_tight": False}
+
+
 @pytest.fixture(scope="module")
 def cornered():
-    """The README's own example: the chair reaches the bedroom door of the apartment heading
-    north and cannot turn into it (a footprint-aware plan is still to come)."""
-    return cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0)
+    """The README's own example as it was: without tracking the tight passages the chair reaches
+    the bedroom door of the apartment heading north and cannot turn into it."""
+    return cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0,
+                       navigator=UNTRACKED)
+
+
+def test_the_readme_example_arrives_through_the_tight_door():
+    run = cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0)
+    assert run.status == "reached", run.reason
+    assert 0.0 < run.metrics["tracked_fraction"] < 1.0  # the tracker in the door, PSO elsewhere
+    assert run.clearance.min() > 0.0
+    forward = np.array(run.recovery) != "reverse"
+    assert run.v[forward].min() >= 0.0
 
 
 def test_a_cornered_chair_ends_stuck_with_a_reason_not_a_silent_timeout(cornered):
     run = cornered
     assert run.status == "stuck"
     assert run.reason.startswith("no progress for 30 s at (")
-    assert "m from the goal, after 1 re-plan, 1 pivot, 1 reverse, 1 wait" in run.reason
-    assert run.t[-1] < 60.0  # not the 300 s timeout
-    assert run.metrics["recoveries"] == 4
+    assert "m from the goal, after 2 re-plans, 2 pivots, 2 reverses, 1 wait" in run.reason
+    assert run.t[-1] < 90.0  # not the 300 s timeout
+    assert run.metrics["recoveries"] == 7
     # Every recovery left its mark on the steps it drove.
     assert {"replan", "pivot", "reverse", "wait"} <= set(run.recovery)
 
@@ -39,7 +53,7 @@ def test_only_a_recovery_reverses_and_slowly_with_the_outline_clear(cornered):
 
 def test_without_reverse_recovery_the_chair_never_reverses():
     run = cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0,
-                      navigator={"allow_reverse_recovery": False})
+                      navigator={"allow_reverse_recovery": False, **UNTRACKED})
     assert run.status == "stuck" and run.v.min() >= 0.0
     assert "reverse" not in run.reason and "reverse" not in set(run.recovery)
     assert run.metrics["reversals"] == 0 and run.metrics["reversed_distance"] == 0.0

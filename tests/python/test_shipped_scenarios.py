@@ -64,8 +64,9 @@ def test_paper_fig1_discovers_its_unknown_obstacles(pso_runs):
 
 
 #: Where pure pursuit (Nav2's defaults scaled to the chair, one parameter set for all) was
-#: measured to arrive; in the small house it stalls at a doorway (next test).
-PURE_PURSUIT_ARRIVES = [name for name in SCENARIOS if name != "small-house"]
+#: measured to arrive: everywhere, since the navigator tracks the tight passages (without that,
+#: it stalls at a doorway of the small house: next test).
+PURE_PURSUIT_ARRIVES = list(SCENARIOS)
 
 
 @pytest.mark.parametrize("name", PURE_PURSUIT_ARRIVES)
@@ -78,8 +79,9 @@ def test_pure_pursuit_reaches_the_goal_without_contact(name):
 
 
 def test_pure_pursuit_in_the_small_house_ends_stuck_saying_why_without_contact():
+    # Without tracking the tight passages (as before it landed), it stalls at a doorway.
     scn = cn.load_scenario("small-house")
-    run = cn.simulate(scn, planner="pure-pursuit", seed=0)
+    run = cn.simulate(scn, planner="pure-pursuit", seed=0, navigator={"track_tight": False})
     assert run.status == "stuck" and run.reason.startswith("no progress for 30 s")
     assert run.clearance.min() > 0.0
     # Normal driving never reverses; only the (slow) reverse recovery does.

@@ -30,6 +30,21 @@ std::string to_string(NavStatus status) {
   return "unknown";
 }
 
+namespace {
+
+// The navigator's refine_* fields and goal tolerance, for RefinedPath.
+RefinementParams refinement_params(const NavigatorParams& np) {
+  RefinementParams r;
+  r.enabled = np.use_global_planner && np.refine_path;
+  r.horizon = np.refine_horizon;
+  r.lookahead = np.lookahead;
+  r.max_resolution = np.fine_grid_resolution;
+  r.goal_tolerance = np.goal_tolerance;
+  return r;
+}
+
+}  // namespace
+
 void NavigatorParams::validate() const {
   require_positive(dt, "dt");
   limits.validate();
@@ -46,7 +61,7 @@ void NavigatorParams::validate() const {
   require_non_negative(inflation_margin, "inflation_margin");
   CostLayer{cost_weight, cost_scaling_factor, cost_radius}.validate();
   recovery_params().validate();
-  RefinementParams{refine_path, refine_horizon, lookahead, fine_grid_resolution}.validate();
+  refinement_params(*this).validate();
   require_non_negative(tight_clearance, "tight_clearance");
   TrackerParams{tight_speed}.validate();
   smoother.validate();
@@ -175,9 +190,7 @@ struct NavigatorCore::Impl {
                       np.cost_scaling_factor, np.cost_radius}),
         global(map, g, {np.waypoint_radius, np.switch_on_line_of_sight, np.line_of_sight},
                np.use_global_planner),
-        refined(fp, map.prior(),
-                RefinementParams{np.use_global_planner && np.refine_path, np.refine_horizon,
-                                 np.lookahead, np.fine_grid_resolution}),
+        refined(fp, map.prior(), refinement_params(np)),
         recovery(np.recovery_params(), fp, np.dt),
         smoother(np.smoother),
         pose(start) {
@@ -282,7 +295,13 @@ struct NavigatorCore::Impl {
       if (refined.refine(pose, pts, goal)) return;
       if (refined.last().reason.rfind("exhausted", 0) != 0) return;
       const std::vector<Cell> blocked = refined.impassable(ahead);
-      if (blocked.empty()) return;
+      if (blocked.empty()) {
+        // Every cell on the way fits the outline at some heading, yet no manoeuvre links them
+        // (the chair cannot turn where the path turns): search straight to the goal, around
+        // the D* path, and follow that if there is one.
+        if (search_to_goal()) footprint_only = true;
+        return;
+      }
       impassable_cells += blocked.size();
       global.learn(blocked, {}, pose);
       replan();

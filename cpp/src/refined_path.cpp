@@ -18,6 +18,7 @@ void RefinementParams::validate() const {
   require_positive(horizon, "refine_horizon");
   require_positive(lookahead, "lookahead");
   require_positive(max_resolution, "fine_grid_resolution");
+  require_positive(goal_tolerance, "goal_tolerance");
   require_non_negative(pivot_threshold, "pivot_threshold");
   require_non_negative(pivot_reach, "pivot_reach");
   require_positive(pivot_rate, "pivot_rate");
@@ -26,10 +27,17 @@ void RefinementParams::validate() const {
 
 RefinedPath::RefinedPath(const Footprint& footprint, const OccupancyGrid& prior,
                          const RefinementParams& p)
-    : params_(p), search_(footprint) {
+    : params_(p), search_(footprint, search_params(p)) {
   params_.validate();
   active_ = params_.enabled && prior.resolution() <= params_.max_resolution;
   if (active_) search_.set_grid(prior);
+}
+
+FootprintSearchParams RefinedPath::search_params(const RefinementParams& p) {
+  FootprintSearchParams s;
+  // End where the navigator counts the run as arrived, with room for the tracking error.
+  s.goal_tolerance = std::min(s.goal_tolerance, 0.8 * p.goal_tolerance);
+  return s;
 }
 
 bool RefinedPath::add_obstacles(const std::vector<Cell>& cells) {
@@ -219,7 +227,9 @@ PathReference RefinedPath::follow(const Pose2& pose, double lookahead) {
   if (ends_at_goal_)
     ref.stop = along_.back() - along_[near_] + (poses[near_].position() - p).norm();
   if (want >= along_.back()) {
-    ref.carrot = ends_at_goal_ ? goal_ : poses.back().position();
+    // The path's end, not the goal: the search ends within its goal tolerance of the goal,
+    // where the run counts as arrived, and the goal itself may be out of the outline's reach.
+    ref.carrot = poses.back().position();
     return ref;
   }
   const auto it = std::lower_bound(along_.begin() + static_cast<long>(k), along_.end(), want);

@@ -100,7 +100,9 @@ TEST(RefinedPath, TheCarrotRunsAlongThePathAtTheLookahead) {
       EXPECT_NEAR(ahead, 0.8, 0.12);
     }
   }
-  EXPECT_EQ(refined.carrot(refined.poses().back()), Vec2(5.5, 1.5));
+  // Past the end, the end itself (within the goal tolerance of the goal).
+  EXPECT_EQ(refined.carrot(refined.poses().back()), refined.poses().back().position());
+  EXPECT_LE((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(), 0.3 + 1e-9);
 }
 
 TEST(RefinedPath, ObstaclesOnThePathAheadInvalidateItAndOthersDoNot) {

@@ -31,6 +31,9 @@ struct RefinementParams {
   double pivot_reach{0.1};  ///< the chair pivots once its axle is this close to the spot [m]
   double pivot_rate{0.6};   ///< turn rate of such a pivot, as the recovery pivot [rad/s]
   double pivot_done{0.05};  ///< the pivot ends this close to the path's heading [rad]
+  /// The navigator's goal tolerance [m]: the path ends within 0.8 of it (at most 0.3 m) of the
+  /// goal.
+  double goal_tolerance{0.5};
   void validate() const;
 };
 
@@ -73,7 +76,7 @@ class RefinedPath {
   /// into the neighbouring free cells of the same gap: truly impassable for the chair's axle.
   std::vector<Cell> impassable(const std::vector<Cell>& path) const;
   /// The reference for a chair at `pose`: the carrot lookahead along the path past the nearest
-  /// pose (nearest in position and heading; the goal itself once the path ends there), cut short
+  /// pose (nearest in position and heading; the path's end once it is nearer), cut short
   /// at the next pivot of at least pivot_threshold, and the pivot itself once the axle is within
   /// pivot_reach of it (until the heading is within pivot_done of the path's). Advances
   /// monotonically along the path.
@@ -103,6 +106,7 @@ class RefinedPath {
   void invalidate() { valid_ = false; }
 
  private:
+  static FootprintSearchParams search_params(const RefinementParams& p);
   RefinementParams params_;
   bool active_{false};
   bool valid_{false};

@@ -97,6 +97,8 @@ void FootprintSearchParams::validate() const {
   require_int_range(max_arc_bins, 0, headings / 4, "max_arc_bins");
   require_non_negative(turn_cost, "turn_cost");
   require_non_negative(pivot_cost, "pivot_cost");
+  require_non_negative(clearance_cost, "clearance_cost");
+  require_positive(clearance_ref, "clearance_ref");
   require_non_negative(goal_tolerance, "goal_tolerance");
   require_positive(window, "window");
   require_positive(sweep_margin, "sweep_margin");
@@ -139,6 +141,17 @@ double FootprintSearch::edt_at(double x, double y) const {
   const int pcols = grid_.cols() + 2;
   if (pc < 0 || pr < 0 || pc >= pcols || pr >= grid_.rows() + 2) return -1.0;
   return edt_[static_cast<std::size_t>(pr) * pcols + pc];
+}
+
+double FootprintSearch::clearance_penalty(double x, double y, int k, double length) const {
+  if (params_.clearance_cost <= 0.0 || length <= 0.0) return 0.0;
+  const bool circle = footprint_.shape() == Footprint::Shape::Circle;
+  const double off = circle ? 0.0 : footprint_.offset();
+  const double half = circle ? footprint_.radius() : 0.5 * footprint_.width();
+  const double d = edt_at(x + off * cos_[k], y + off * sin_[k]);
+  if (d < 0.0) return 0.0;
+  const double short_by = 1.0 - (d - half) / params_.clearance_ref;
+  return short_by <= 0.0 ? 0.0 : params_.clearance_cost * length * std::min(1.0, short_by);
 }
 
 bool FootprintSearch::hits_rows(double x, double y, double c, double s, double margin) const {
@@ -389,6 +402,7 @@ FootprintSearch::Primitive FootprintSearch::make_primitive(int dk, double length
   Primitive p;
   p.dk = dk;
   p.cost = cost;
+  p.length = length;
   p.samples = n;
   p.world.resize(static_cast<std::size_t>(params_.headings) * n);
   for (int i = 1; i <= n; ++i) {
@@ -452,6 +466,10 @@ void FootprintSearch::set_grid(const OccupancyGrid& obstacles) {
                      ? footprint_.radius() + m
                      : std::hypot(0.5 * footprint_.length() + m, 0.5 * footprint_.width() + m);
   cap_ = std::max(outer, footprint_.bounding_radius()) + 3.0 * res_;
+  // The clearance penalty reads distances up to the half width plus clearance_ref.
+  const double half = footprint_.shape() == Footprint::Shape::Circle ? footprint_.radius()
+                                                                     : 0.5 * footprint_.width();
+  cap_ = std::max(cap_, half + params_.clearance_ref + res_);
   row_counts_.assign(static_cast<std::size_t>(grid_.rows()) * (grid_.cols() + 1), 0);
   for (int r = 0; r < grid_.rows(); ++r) compute_row_counts(r);
   compute_distance_field();
@@ -752,7 +770,7 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
       const Sample& e = p.world[static_cast<std::size_t>(cur.bin) * p.samples + p.samples - 1];
       const double nx = cur.x + e.dx, ny = cur.y + e.dy;
       const int nk = ((cur.bin + p.dk) % n + n) % n;
-      const double g = cur.g + p.cost;
+      const double g = cur.g + p.cost + clearance_penalty(nx, ny, nk, p.length);
       // Cheap rejections before the collision check.
       const long long cell = window_cell(nx, ny);
       if (cell < 0) continue;

@@ -144,9 +144,11 @@ bool Recovery::command(const Pose2& pose, const Vec2& waypoint, const std::vecto
           along += (past[k] - past[k - 1]).norm();
           reverse_target_ = past[k - 1];
         }
-        if (along < 0.05) {  // nowhere to back along
-          end(t);
-          return false;
+        if (along < 0.05) {
+          // No trajectory to back along (a run that starts cornered, facing an obstacle):
+          // straight back, the rear outline checked like any reverse.
+          reverse_target_ = pose.position() - params_.reverse_distance *
+                                                  Vec2(std::cos(pose.theta), std::sin(pose.theta));
         }
       }
       const Vec2 to = reverse_target_ - pose.position();

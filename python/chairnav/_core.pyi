@@ -3219,7 +3219,7 @@ class FootprintSearchParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, goal_tolerance, window, sweep_margin, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, clearance_cost, clearance_ref, goal_tolerance, window, sweep_margin, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -3233,6 +3233,22 @@ class FootprintSearchParams:
         """
         Raise ValueError naming the first bad field.
         """
+    @property
+    def clearance_cost(self) -> float:
+        """
+        extra cost per metre, at most, of driving close to obstacles [-]
+        """
+    @clearance_cost.setter
+    def clearance_cost(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def clearance_ref(self) -> float:
+        """
+        driving closer than this beyond the half width costs extra [m]
+        """
+    @clearance_ref.setter
+    def clearance_ref(self, arg1: typing.Any) -> None:
+        ...
     @property
     def goal_tolerance(self) -> float:
         """

@@ -6,15 +6,19 @@ and never shows a window, so it works on a headless machine (Agg backend).
 
 from __future__ import annotations
 
-from typing import Optional, Sequence
+from typing import List, Optional, Sequence
 
 import numpy as np
+
+from . import _core as cn
 
 __all__ = [
     "PLANNER_COLORS",
     "cells_to_xy",
     "draw_map",
     "draw_run",
+    "draw_outlines",
+    "outline_indices",
     "figure_paths",
     "figure_omega",
     "figure_speeds",
@@ -122,7 +126,43 @@ def draw_run(ax, scn, run, label: Optional[str] = None, color: Optional[str] = N
                     label="D* re-plan" if k == 0 else None,
                 )
     ax.plot(run.x, run.y, color=color, lw=2, label=f"{label} ({run.status})")
+    draw_outlines(ax, scn.footprint, run, color)
     return ax
+
+
+def outline_indices(run, spacing: float = 1.0) -> List[int]:
+    """Samples of a run about `spacing` [m] of path apart (the first and the last included): where
+    its figure draws the chair's outline. A run that turns on the spot gets one per quarter turn
+    there too, so a pivot shows."""
+    x, y, th = np.asarray(run.x), np.asarray(run.y), np.asarray(run.theta)
+    if len(x) == 0:
+        return []
+    keep = [0]
+    moved = turned = 0.0
+    for k in range(1, len(x)):
+        moved += float(np.hypot(x[k] - x[k - 1], y[k] - y[k - 1]))
+        turned += abs(float(np.angle(np.exp(1j * (th[k] - th[k - 1])))))
+        if moved >= spacing or turned >= 0.5 * np.pi:
+            keep.append(k)
+            moved = turned = 0.0
+    if keep[-1] != len(x) - 1:
+        keep.append(len(x) - 1)
+    return keep
+
+
+def draw_outlines(ax, footprint, run, color, spacing: float = 1.0):
+    """The chair's outline (a rectangle's corners, or a circle) along a run, `spacing` [m] apart."""
+    from matplotlib.patches import Circle, Polygon
+
+    rect = footprint.shape == cn.Footprint.Shape.RECTANGLE
+    for k in outline_indices(run, spacing):
+        pose = cn.Pose2(float(run.x[k]), float(run.y[k]), float(run.theta[k]))
+        if rect:
+            patch = Polygon(np.asarray(footprint.corners(pose)), closed=True)
+        else:
+            patch = Circle((pose.x, pose.y), footprint.radius)
+        patch.set(fill=False, edgecolor=color, lw=0.6, alpha=0.6)
+        ax.add_patch(patch)
 
 
 def figure_paths(scn, runs: Sequence, labels: Optional[Sequence[str]] = None, title: Optional[str] = None):
@@ -150,17 +190,22 @@ def figure_omega(runs: Sequence, labels: Optional[Sequence[str]] = None, title: 
     import matplotlib.pyplot as plt
 
     labels = list(labels) if labels is not None else [r.planner for r in runs]
-    fig, axes = plt.subplots(len(runs), 1, figsize=(8, 2.2 * len(runs) + 0.6), sharex=True, squeeze=False)
+    # Each run on its own time axis: one shared with a 300 s timeout would squeeze every arriving
+    # run into a sliver.
+    fig, axes = plt.subplots(len(runs), 1, figsize=(8, 2.2 * len(runs) + 0.6), squeeze=False)
     for i, (ax, run, label) in enumerate(zip(axes[:, 0], runs, labels)):
         ax.plot(run.t, run.w, color=_color(label, i), lw=1.2)
         ax.axhline(0.0, color="0.7", lw=0.8)
         ax.set_ylabel("w [rad/s]")
+        ax.set_xlabel("t [s]")
+        if len(run.t) > 1:
+            ax.set_xlim(0.0, float(run.t[-1]))
         if len(run.w):
             ax.set_title(
-                f"{label}: w in ({np.min(run.w):.2f}, {np.max(run.w):.2f}) rad/s, std {np.std(run.w):.3f}",
+                f"{label} ({run.status}, {float(run.t[-1]):.0f} s): w in ({np.min(run.w):.2f}, "
+                f"{np.max(run.w):.2f}) rad/s, std {np.std(run.w):.3f}",
                 fontsize=9,
             )
-    axes[-1, 0].set_xlabel("t [s]")
     if title:
         fig.suptitle(title)
     fig.tight_layout()

@@ -342,6 +342,32 @@ TEST(FootprintSearch, PassesOneMetreDoorIntoSideRoom) {
   for (const Pose2& p : path.poses) EXPECT_FALSE(search.collides(p));
 }
 
+TEST(FootprintSearch, TheClearanceCostKeepsThePathOffTheWall) {
+  // A 2.4 m wide hall; start and goal both 0.25 m from its lower wall (beside the chair).
+  const OccupancyGrid g = carve(9.0, 3.4, 0.05, {{0.5, 8.5, 0.5, 2.9}});
+  const Footprint fp = Footprint::rectangle();
+  auto lowest_side = [&](const FootprintSearchParams& p) {
+    FootprintSearch search(fp, p);
+    search.set_grid(g);
+    const FootprintPath path = search.plan({1.2, 1.1, 0.0}, {7.5, 1.1});
+    EXPECT_TRUE(path.found) << path.reason;
+    expect_path_free(fp, g, path);
+    // Where the path is in the middle third of the hall, how high does it run?
+    double y = 0.0;
+    for (const Pose2& q : path.poses) {
+      if (q.x > 3.5 && q.x < 5.5) y = std::max(y, q.y);
+    }
+    return y;
+  };
+  FootprintSearchParams shortest;
+  shortest.clearance_cost = 0.0;
+  const double hugging = lowest_side(shortest);
+  const double kept_off = lowest_side({});
+  EXPECT_NEAR(hugging, 1.1, 0.1);  // straight along the wall
+  // Off the wall by the clearance it wants: the chair's side 0.3 m beyond its half width.
+  EXPECT_GT(kept_off, 0.5 + 0.35 + 0.3 - 0.1);
+}
+
 TEST(FootprintSearch, SamePlanTwiceGivesTheSamePath) {
   const OccupancyGrid g = door_world();
   FootprintSearch search(Footprint::rectangle());

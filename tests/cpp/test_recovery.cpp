@@ -104,6 +104,32 @@ TEST(Recovery, ReverseBacksAlongThePastAndStopsBeforeTheRearTouches) {
   EXPECT_NEAR(r.reversed_distance(), 2.0 - pose.x, 1e-9);
 }
 
+TEST(Recovery, WithoutATrajectoryToBackAlongItBacksStraightUp) {
+  // A run that starts facing an obstacle: no past, so straight back, the rear checked.
+  const Footprint chair = Footprint::rectangle();
+  World wall;  // 0.4 m behind the rear (0.3 m behind the axle)
+  wall.add_box({1.0 - 0.3 - 0.4 - 0.05, 0.0}, {0.1, 3.0});
+  Recovery r(params(), chair, kDt);
+  r.start(0.0);
+  r.end(0.0);
+  r.start(0.0);
+  r.end(0.0);
+  ASSERT_EQ(r.start(0.0), RecoveryKind::Reverse);
+  Pose2 pose(1.0, 0.5, 0.3);
+  const Pose2 start = pose;
+  Command c;
+  int steps = 0;
+  while (r.command(pose, Vec2(5.0, 0.5), {}, wall, 0.1 * steps, c)) {
+    EXPECT_DOUBLE_EQ(c.v, -0.2);
+    pose = Unicycle::step_exact(pose, c.v, c.w, kDt);
+    EXPECT_FALSE(wall.collides(chair, pose));
+    ASSERT_LT(++steps, 100);
+  }
+  EXPECT_GT(r.reversed_distance(), 0.1);
+  EXPECT_NEAR(pose.theta, start.theta, 0.05);  // straight back along its heading
+  EXPECT_LT(pose.x, start.x);
+}
+
 TEST(Recovery, BadLimitsNameTheField) {
   RecoveryParams p = params();
   p.reverse_speed = 0.5;

@@ -31,6 +31,10 @@ def test_params_keywords_validate_and_pickle():
     assert "sweep_margin" in cn.FootprintSearchParams.fields()
     with pytest.raises(ValueError, match="pivot_cost must be non-negative, got -1"):
         cn.FootprintSearchParams(pivot_cost=-1)
+    with pytest.raises(ValueError, match="clearance_cost must be non-negative, got -1"):
+        cn.FootprintSearchParams(clearance_cost=-1)
+    with pytest.raises(ValueError, match="clearance_ref must be positive, got 0"):
+        cn.FootprintSearchParams(clearance_ref=0)
     with pytest.raises(ValueError, match="headings must be in \\[4, 3600\\], got 1"):
         cn.FootprintSearchParams(headings=1)
     with pytest.raises(ValueError, match="window must be finite, got nan"):

@@ -27,7 +27,14 @@ struct FootprintSearchParams {
   int max_arc_bins{1};             ///< arcs turn by 1..max_arc_bins heading bins per step
   double turn_cost{0.2};           ///< an arc costs step * (1 + turn_cost) [-]
   double pivot_cost{0.03};         ///< cost of one pivot step (one heading bin) [m-equivalent]
-  double goal_tolerance{0.3};      ///< [m] the axle must end this close to the goal point
+  /// Keeping off obstacles where there is room (the footprint search's answer to Nav2's
+  /// inflation costs): a motion ending where the footprint's centre is less than
+  /// clearance_ref beyond its half width (a disc: its radius) from the nearest blocked cell
+  /// costs up to clearance_cost times its length more, in proportion to how much less [-].
+  /// 0: shortest paths, hugging walls at the sweep margin.
+  double clearance_cost{1.0};
+  double clearance_ref{0.3};   ///< [m]
+  double goal_tolerance{0.3};  ///< [m] the axle must end this close to the goal point
   /// [m] side of the square search box, centred on the start-goal midpoint (grown to contain both
   /// with the chair's bounding radius around them, clipped to the grid). The axle never leaves it.
   double window{10.0};
@@ -124,6 +131,7 @@ class FootprintSearch {
   struct Primitive {
     int dk{0};
     double cost{0.0};
+    double length{0.0};  // [m], 0 for a pivot
     int samples{0};
     std::vector<Sample> world;  // [k * samples + i], the last one is the end pose
   };
@@ -151,6 +159,8 @@ class FootprintSearch {
   void compute_distance_field();
   void compute_row_counts(int row);
   double edt_at(double x, double y) const;  // [m]; -1 outside the padded grid
+  // The clearance penalty of a motion of `length` [m] ending at (x, y) heading bin k.
+  double clearance_penalty(double x, double y, int k, double length) const;
   bool blocked_in_row(int row, int c0, int c1) const;
   bool sweep_free(double x, double y, int k, const Primitive& p) const;
   Primitive make_primitive(int dk, double length, double cost) const;

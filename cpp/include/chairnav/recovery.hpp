@@ -21,7 +21,7 @@ enum class RecoveryKind {
   None = 0,     ///< normal driving
   Replan = 1,   ///< D* Lite re-plans from the current pose (one step)
   Pivot = 2,    ///< turn on the spot toward the way-point, where the outline has room
-  Reverse = 3,  ///< back up slowly along the recent trajectory
+  Reverse = 3,  ///< back up slowly along the recent trajectory (straight back without one)
   Wait = 4,     ///< stand still: an obstacle may move away
 };
 

@@ -103,7 +103,7 @@ struct NavigatorParams {
   /// refinement (refine_path, a fine grid).
   bool track_tight{true};
   double tight_clearance{0.15};  ///< [m]
-  double tight_speed{0.3};       ///< [m/s]
+  double tight_speed{0.45};      ///< [m/s]
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an

@@ -14,7 +14,7 @@ namespace chairnav {
 
 /// Settings of the tight-passage tracker (the navigator's tight_* fields).
 struct TrackerParams {
-  double speed{0.3};       ///< the top speed in a tight passage [m/s]
+  double speed{0.45};      ///< the top speed in a tight passage [m/s]
   double lookahead{0.35};  ///< the carrot's distance along the path [m]
   double align{0.6};       ///< turn on the spot first when the carrot's bearing exceeds this [rad]
   double approach{0.8};    ///< slow to at most this times the distance left to a stop [1/s]

@@ -10,8 +10,8 @@ message into numpy (what replay will consume). All figures come from one invocat
     PYTHONPATH=python .venv/bin/python benchmarks/bench_rosbag.py
     ... bench_rosbag.py --steps 6000 --repeat 3 --storage sqlite3
 
-Target (issue 13): replay later should run at more than 50x real time, so reading must be
-comfortably faster than that.
+Target (issue 13): a replay runs at more than 50x real time. The last row replays the whole bag
+through the stack (PSO), open loop, and writes the commands.
 """
 
 from __future__ import annotations
@@ -28,6 +28,7 @@ import numpy as np
 
 import chairnav as cn
 from chairnav import rosbag as rb
+from chairnav.replay import replay_bag
 
 
 def long_run(scn, steps: int, dt: float):
@@ -98,6 +99,24 @@ def main() -> None:
         t_read_scan = best(read_scans, args.repeat)
         t_read_odom = best(read_odom, args.repeat)
         t_read = t_read_scan + t_read_odom
+
+        # The whole replay: read, run the stack on every (pose, scan) open loop, write /cmd_vel.
+        # The goal is the run's own; the bag's chair arrives at it at the end of each repetition
+        # of the base run, so the progress checker and the goal test are kept from ending the
+        # replay early (no recoveries, a progress timeout longer than the bag, a goal tolerance
+        # that no pose meets) and every step is replayed.
+        replay_params = cn.NavigatorParams(dt=dt, limits=scn.limits, recovery=False,
+                                           progress_timeout=10.0 * sim_time,
+                                           max_time=10.0 * sim_time, goal_tolerance=1e-6)
+        replayed = [0]
+
+        def replay():
+            count[0] += 1
+            res = replay_bag(bag, tuple(scn.goal), work / f"replay{count[0]}",
+                             scenario=dataclasses.replace(scn, dt=dt), params=replay_params)
+            replayed[0] = len(res.t)
+
+        t_replay = best(replay, args.repeat)
         info = rb.bag_info(bag)
         size = sum(f.stat().st_size for f in info["files"])
     finally:
@@ -116,9 +135,11 @@ def main() -> None:
         ("read /scan (LaserScan -> numpy)", t_read_scan),
         ("read /odom", t_read_odom),
         ("read /scan + /odom (replay input)", t_read),
+        ("replay (read, PSO stack, write)", t_replay),
     ]
     for name, t in rows:
         print(f"{name:<34}{t:>10.3f}{args.steps / t:>10.0f}{sim_time / t:>13.1f}")
+    print(f"replayed {replayed[0]} of {args.steps} steps")
     print(f"replay target: > 50x real time = {50 * args.rate:.0f} steps/s, a budget of "
           f"{1e3 / (50 * args.rate):.3f} ms per step; reading its inputs takes "
           f"{t_read / args.steps * 1e3:.3f} ms of it")

@@ -113,6 +113,9 @@ void FootprintSearchParams::validate() const {
 FootprintSearch::FootprintSearch(const Footprint& footprint, const FootprintSearchParams& params)
     : footprint_(footprint), params_(params) {
   params_.validate();
+  const bool circle = footprint_.shape() == Footprint::Shape::Circle;
+  centre_offset_ = circle ? 0.0 : footprint_.offset();
+  half_width_ = circle ? footprint_.radius() : 0.5 * footprint_.width();
   bin_ = 2.0 * kPi / params_.headings;
   cos_.resize(params_.headings);
   sin_.resize(params_.headings);
@@ -145,12 +148,9 @@ double FootprintSearch::edt_at(double x, double y) const {
 
 double FootprintSearch::clearance_penalty(double x, double y, int k, double length) const {
   if (params_.clearance_cost <= 0.0 || length <= 0.0) return 0.0;
-  const bool circle = footprint_.shape() == Footprint::Shape::Circle;
-  const double off = circle ? 0.0 : footprint_.offset();
-  const double half = circle ? footprint_.radius() : 0.5 * footprint_.width();
-  const double d = edt_at(x + off * cos_[k], y + off * sin_[k]);
+  const double d = edt_at(x + centre_offset_ * cos_[k], y + centre_offset_ * sin_[k]);
   if (d < 0.0) return 0.0;
-  const double short_by = 1.0 - (d - half) / params_.clearance_ref;
+  const double short_by = 1.0 - (d - half_width_) / params_.clearance_ref;
   return short_by <= 0.0 ? 0.0 : params_.clearance_cost * length * std::min(1.0, short_by);
 }
 
@@ -467,9 +467,7 @@ void FootprintSearch::set_grid(const OccupancyGrid& obstacles) {
                      : std::hypot(0.5 * footprint_.length() + m, 0.5 * footprint_.width() + m);
   cap_ = std::max(outer, footprint_.bounding_radius()) + 3.0 * res_;
   // The clearance penalty reads distances up to the half width plus clearance_ref.
-  const double half = footprint_.shape() == Footprint::Shape::Circle ? footprint_.radius()
-                                                                     : 0.5 * footprint_.width();
-  cap_ = std::max(cap_, half + params_.clearance_ref + res_);
+  cap_ = std::max(cap_, half_width_ + params_.clearance_ref + res_);
   row_counts_.assign(static_cast<std::size_t>(grid_.rows()) * (grid_.cols() + 1), 0);
   for (int r = 0; r < grid_.rows(); ++r) compute_row_counts(r);
   compute_distance_field();

@@ -221,7 +221,7 @@ struct NavigatorCore::Impl {
     const bool found = global.replan(pose, t);
     planner->reset();
     footprint_only = false;
-    if (!found) no_grid_path("perceived");
+    if (!found) no_grid_path("the perceived map from " + where());
     recovery.rebase(remaining());
   }
 
@@ -229,14 +229,14 @@ struct NavigatorCore::Impl {
   // any heading would touch, and the raster closes gaps a little wider than the chair. So the
   // run ends no_path only when the footprint search, with the chair's true outline on the
   // perceived map, finds no way to the goal either; else the chair follows that search's path.
-  void no_grid_path(const char* which) {
+  // `from`: which map, from where ("the prior map from the start (x, y)").
+  void no_grid_path(const std::string& from) {
     if (refined.active() && search_to_goal()) {
       footprint_only = true;
       return;
     }
     status = NavStatus::NoPath;
-    reason = "no path on the " + std::string(which) + " map from " +
-             (std::string(which) == "prior" ? "the start " : "") + where() + " to the goal";
+    reason = "no path on " + from + " to the goal";
     if (refined.active()) {
       reason += " (the footprint search finds none either: " + refined.last().reason + ")";
     }
@@ -327,7 +327,6 @@ struct NavigatorCore::Impl {
     const bool affected = global.learn(fresh, raised, pose);
     const bool refined_blocked = refined.add_obstacles(sensed);
     if (affected) replan();
-    if (refined_blocked) recovery.rebase(remaining());
     if (affected || refined_blocked) refine();
     return seconds_since(t0);
   }
@@ -472,11 +471,12 @@ struct NavigatorCore::Impl {
     Steer out;
     out.ref.carrot = waypoint();
     if (!refined.valid()) return out;
-    refined.follow(pose);  // the pose nearest the chair, for tight() and remaining()
+    refined.locate(pose);  // the pose nearest the chair, for tight(), remaining(), reference()
     const bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, 1.0);
     if (!tight && !params.follow_refined_path && !footprint_only) return out;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      out.ref = tight ? refined.follow(pose, tracker.lookahead) : refined.follow(pose);
+      if (attempt > 0) refined.locate(pose);  // a new path
+      out.ref = refined.reference(pose, tight ? tracker.lookahead : refined.params().lookahead);
       out.track = tight;
       if (!out.ref.pivot || pivot_clear(out.ref.turn)) return out;
       if (attempt > 0 || pivot_retry_ == refined.searches()) break;
@@ -505,14 +505,11 @@ struct NavigatorCore::Impl {
     if (same) return true;
     constexpr double kMargin = 0.01;
     const World& world = map.perceived();
-    const double rho = footprint.bounding_radius();
-    const int steps =
-        std::max(1, static_cast<int>(std::ceil(std::abs(turn) * rho / (2.0 * kMargin))));
-    if (world.collides(footprint, pose)) return false;
-    for (int i = 1; i <= steps; ++i) {
-      const Pose2 q(pose.x, pose.y, pose.theta + turn * i / steps);
-      if (world.clearance(footprint, q) <= kMargin) return false;
-    }
+    const bool free = turn_sweeps_free(
+        pose, turn, footprint.bounding_radius(), kMargin,
+        [&](const Pose2& q) { return !world.collides(footprint, q); },
+        [&](const Pose2& q) { return world.clearance(footprint, q) > kMargin; });
+    if (!free) return false;
     approved_search_ = refined.searches();
     approved_at_ = pose.position();
     approved_turn_ = turn;
@@ -527,7 +524,7 @@ struct NavigatorCore::Impl {
   Command pivot_command(double error) const {
     const UnicycleLimits& l = params.limits;
     const double rate =
-        std::min({refined.params().pivot_rate, l.max_angular_velocity, std::abs(error) / params.dt,
+        std::min({tracker.turn_rate, l.max_angular_velocity, std::abs(error) / params.dt,
                   std::sqrt(2.0 * l.max_angular_acceleration * std::abs(error))});
     return {0.0, error >= 0.0 ? rate : -rate};
   }
@@ -550,7 +547,7 @@ NavigatorCore::NavigatorCore(const World& known, const Aabb2& bounds, double res
   Impl& m = *impl_;
   m.planner->reset();
   if (params.use_global_planner && !m.global.plan_initial(m.pose, 0.0)) {
-    m.no_grid_path("prior");
+    m.no_grid_path("the prior map from the start " + m.where());
   } else {
     m.refine();
   }

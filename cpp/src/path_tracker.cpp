@@ -13,6 +13,7 @@ void TrackerParams::validate() const {
   require_non_negative(align, "tight align");
   require_positive(approach, "tight approach");
   require_non_negative(min_speed, "tight min_speed");
+  require_positive(turn_rate, "tight turn_rate");
 }
 
 Command track_path(const Pose2& pose, const Vec2& carrot, double stop, bool turn_free,
@@ -22,7 +23,8 @@ Command track_path(const Pose2& pose, const Vec2& carrot, double stop, bool turn
   if (dist < 1e-6) return {0.0, 0.0};
   const double bearing = angle_difference(std::atan2(d.y(), d.x()), pose.theta);
   if (std::abs(bearing) > params.align && turn_free) {
-    const double rate = std::min({0.6, limits.max_angular_velocity, 2.0 * std::abs(bearing)});
+    const double rate =
+        std::min({params.turn_rate, limits.max_angular_velocity, 2.0 * std::abs(bearing)});
     return {0.0, bearing >= 0.0 ? rate : -rate};
   }
   // Regulated pure pursuit: the arc through the carrot, its speed cut by the heading error and

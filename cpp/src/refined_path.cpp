@@ -21,7 +21,6 @@ void RefinementParams::validate() const {
   require_positive(goal_tolerance, "goal_tolerance");
   require_non_negative(pivot_threshold, "pivot_threshold");
   require_non_negative(pivot_reach, "pivot_reach");
-  require_positive(pivot_rate, "pivot_rate");
   require_non_negative(pivot_done, "pivot_done");
 }
 
@@ -95,7 +94,6 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
   }
   valid_ = last_.found;
   near_ = 0;
-  pivot_at_ = static_cast<std::size_t>(-1);
   along_.assign(last_.poses.size(), 0.0);
   turned_.assign(last_.poses.size(), 0.0);
   for (std::size_t k = 1; k < last_.poses.size(); ++k) {
@@ -163,13 +161,11 @@ constexpr double kHeadingScale = 0.3;
 
 }  // namespace
 
-PathReference RefinedPath::follow(const Pose2& pose, double lookahead) {
-  PathReference ref;
-  ref.carrot = goal_;
+void RefinedPath::locate(const Pose2& pose) {
   const auto& poses = last_.poses;
-  if (!valid_ || poses.empty()) return ref;
-  // The nearest pose, searched forward from the last one over a bounded stretch (a path that
-  // doubles back must not pull the carrot back).
+  if (!valid_ || poses.empty()) return;
+  // Searched forward from the last one over a bounded stretch (a path that doubles back must
+  // not pull the carrot back).
   const Vec2 p = pose.position();
   auto gap = [&](std::size_t k) {
     const double a = kHeadingScale * angle_difference(poses[k].theta, pose.theta);
@@ -185,6 +181,14 @@ PathReference RefinedPath::follow(const Pose2& pose, double lookahead) {
     }
   }
   near_ = best;
+}
+
+PathReference RefinedPath::reference(const Pose2& pose, double lookahead) const {
+  PathReference ref;
+  ref.carrot = goal_;
+  const auto& poses = last_.poses;
+  if (!valid_ || poses.empty()) return ref;
+  const Vec2 p = pose.position();
   const std::size_t n = poses.size();
   const double want = along_[near_] + lookahead;
   // Walk ahead to the look-ahead point, stopping at a pivot the chair has not yet made.
@@ -215,10 +219,6 @@ PathReference RefinedPath::follow(const Pose2& pose, double lookahead) {
         ref.pivot = true;
         ref.heading = poses[last].theta;
         ref.turn = left;
-        if (pivot_at_ != first) {
-          pivot_at_ = first;
-          ++pivots_;
-        }
       }
       return ref;
     }
@@ -256,20 +256,13 @@ bool RefinedPath::tight(double margin, double behind, double ahead) const {
 }
 
 bool RefinedPath::pivot_free(const Pose2& pose, double turn) const {
-  if (!active_ || !std::isfinite(turn)) return false;
+  if (!active_) return false;
+  // As the search checks its own pivots: the footprint grown by the sweep margin.
   const double margin = search_.params().sweep_margin;
-  // No point of the footprint moves more than rho * dtheta: checks 2 * margin / rho apart, each
-  // with the footprint grown by the margin, cover the whole turn. The pose where the chair
-  // stands need only be free (a chair close to a post may turn away from it), as the search
-  // checks its own pivots.
-  const double rho = search_.footprint().bounding_radius() + margin;
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) * rho / (2.0 * margin))));
-  if (search_.collides(pose)) return false;
-  for (int i = 1; i <= steps; ++i) {
-    const Pose2 q(pose.x, pose.y, pose.theta + turn * i / steps);
-    if (search_.collides(q, margin)) return false;
-  }
-  return true;
+  return turn_sweeps_free(
+      pose, turn, search_.footprint().bounding_radius() + margin, margin,
+      [&](const Pose2& q) { return !search_.collides(q); },
+      [&](const Pose2& q) { return !search_.collides(q, margin); });
 }
 
 bool RefinedPath::needs_refresh(const Pose2& pose, double off_path) const {

@@ -77,6 +77,15 @@ TEST(Recovery, PivotTurnsTowardTheWaypointAndStopsAligned) {
   EXPECT_NEAR(pose.theta, M_PI / 2, 0.1 + 1e-9);
 }
 
+// Past the cycle's re-plan and pivot: the third recovery started (Reverse when allowed).
+RecoveryKind start_reverse(Recovery& r) {
+  r.start(0.0);
+  r.end(0.0);
+  r.start(0.0);
+  r.end(0.0);
+  return r.start(0.0);
+}
+
 TEST(Recovery, ReverseBacksAlongThePastAndStopsBeforeTheRearTouches) {
   const Footprint chair = Footprint::rectangle();  // rear 0.25 m behind the axle
   std::vector<Vec2> past;
@@ -84,11 +93,7 @@ TEST(Recovery, ReverseBacksAlongThePastAndStopsBeforeTheRearTouches) {
   World wall;  // 0.5 m behind the rear at the start
   wall.add_box({2.0 - 0.25 - 0.5 - 0.05, 0.0}, {0.1, 3.0});
   Recovery r(params(), chair, kDt);
-  r.start(0.0);
-  r.end(0.0);
-  r.start(0.0);
-  r.end(0.0);
-  ASSERT_EQ(r.start(0.0), RecoveryKind::Reverse);
+  ASSERT_EQ(start_reverse(r), RecoveryKind::Reverse);
   Pose2 pose(2.0, 0.0, 0.0);
   Command c;
   int steps = 0;
@@ -110,11 +115,7 @@ TEST(Recovery, WithoutATrajectoryToBackAlongItBacksStraightUp) {
   World wall;  // 0.4 m behind the rear (0.3 m behind the axle)
   wall.add_box({1.0 - 0.3 - 0.4 - 0.05, 0.0}, {0.1, 3.0});
   Recovery r(params(), chair, kDt);
-  r.start(0.0);
-  r.end(0.0);
-  r.start(0.0);
-  r.end(0.0);
-  ASSERT_EQ(r.start(0.0), RecoveryKind::Reverse);
+  ASSERT_EQ(start_reverse(r), RecoveryKind::Reverse);
   Pose2 pose(1.0, 0.5, 0.3);
   const Pose2 start = pose;
   Command c;

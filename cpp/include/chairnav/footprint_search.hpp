@@ -168,9 +168,11 @@ class FootprintSearch {
 
   Footprint footprint_;
   FootprintSearchParams params_;
-  double bin_{0.0};          // heading bin width [rad]
-  double step_{0.0};         // primitive length [m]
-  std::vector<double> cos_;  // per heading bin
+  double bin_{0.0};            // heading bin width [rad]
+  double centre_offset_{0.0};  // the footprint's centre ahead of the axle [m]
+  double half_width_{0.0};     // its half width (a disc: its radius) [m]
+  double step_{0.0};           // primitive length [m]
+  std::vector<double> cos_;    // per heading bin
   std::vector<double> sin_;
   std::vector<Primitive> primitives_;
   std::vector<Primitive> pivots_;  // [0]: +1 bin, [1]: -1 bin (also in primitives_)

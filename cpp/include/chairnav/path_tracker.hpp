@@ -19,6 +19,9 @@ struct TrackerParams {
   double align{0.6};       ///< turn on the spot first when the carrot's bearing exceeds this [rad]
   double approach{0.8};    ///< slow to at most this times the distance left to a stop [1/s]
   double min_speed{0.05};  ///< but not below this while the stop is ahead [m/s]
+  /// Turns on the spot (toward the carrot, and the pivots the path makes) at most this fast, as
+  /// the recovery pivot [rad/s].
+  double turn_rate{0.6};
   void validate() const;
 };
 

@@ -4,6 +4,8 @@
 /// ahead, and the carrot on it that every local planner steers to (path following instead of
 /// way-point to way-point, so that the chair swings wide before a door because the path does).
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -29,7 +31,6 @@ struct RefinementParams {
   /// axle is near [rad]. Smaller turns are left to the local planner's steering.
   double pivot_threshold{0.35};
   double pivot_reach{0.1};  ///< the chair pivots once its axle is this close to the spot [m]
-  double pivot_rate{0.6};   ///< turn rate of such a pivot, as the recovery pivot [rad/s]
   double pivot_done{0.05};  ///< the pivot ends this close to the path's heading [rad]
   /// The navigator's goal tolerance [m]: the path ends within 0.8 of it (at most 0.3 m) of the
   /// goal.
@@ -82,15 +83,23 @@ class RefinedPath {
   /// monotonically along the path.
   PathReference follow(const Pose2& pose) { return follow(pose, params_.lookahead); }
   /// The same with another look-ahead [m] (the tight-passage tracker's).
-  PathReference follow(const Pose2& pose, double lookahead);
+  PathReference follow(const Pose2& pose, double lookahead) {
+    locate(pose);
+    return reference(pose, lookahead);
+  }
+  /// Finds the pose of the path nearest the chair at `pose` (in position and heading, searched
+  /// forward from the last one), which tight(), remaining() and reference() start from.
+  void locate(const Pose2& pose);
+  /// follow() from the pose found by the last locate(), without searching for it again.
+  PathReference reference(const Pose2& pose, double lookahead) const;
   /// follow(pose).carrot [m].
   Vec2 carrot(const Pose2& pose) { return follow(pose).carrot; }
   /// True when the footprint grown by `margin` [m] meets a blocked cell at a pose of the path
-  /// from `behind` [m] before the pose nearest the chair (as of the last follow()) to `ahead` [m]
+  /// from `behind` [m] before the pose nearest the chair (as of the last locate()) to `ahead` [m]
   /// after it: a tight passage, where the chair must keep to the path. False without a path.
   bool tight(double margin, double behind, double ahead) const;
   /// The way left to the goal along the path from the pose nearest the chair (as of the last
-  /// follow()) [m]: its arc length, its turning on the spot weighed at 0.3 m/rad (a pivot is
+  /// locate()) [m]: its arc length, its turning on the spot weighed at 0.3 m/rad (a pivot is
   /// progress too), then the D* path beyond the search's target. Infinity without a path.
   double remaining() const;
   /// True when the footprint turning on the spot at `pose` by `turn` [rad] (signed,
@@ -98,8 +107,6 @@ class RefinedPath {
   /// itself free, the turn checked as the search checks its pivots (poses close enough apart,
   /// the footprint grown by the sweep margin).
   bool pivot_free(const Pose2& pose, double turn) const;
-  /// Pivots the chair started on the path (follow() returned pivot at a new spot).
-  std::size_t pivots() const { return pivots_; }
   /// The path should be searched again: the chair is near its end (and its end is not the goal)
   /// or has left it by more than `off_path` [m].
   bool needs_refresh(const Pose2& pose, double off_path = 0.4) const;
@@ -119,8 +126,22 @@ class RefinedPath {
   double tail_{0.0};            // the D* path's length beyond the search's target [m]
   std::size_t near_{0};         // index of the pose nearest the chair, last time asked
   std::size_t searches_{0};
-  std::size_t pivots_{0};
-  std::size_t pivot_at_{static_cast<std::size_t>(-1)};  // pose index of the last pivot counted
 };
+
+/// Whether a footprint of bounding radius `rho` [m] (about the axle) turning on the spot at
+/// `pose` by `turn` [rad] (signed) sweeps free: `free_at(pose)` where it stands (it may turn away
+/// from an obstacle it is close to), then `clear_by(q)` -- the footprint at q keeps `margin`
+/// [m] -- at poses close enough apart that no point moves more than 2 margin between two, which
+/// proves every pose in between free.
+template <class FreeAt, class ClearBy>
+bool turn_sweeps_free(const Pose2& pose, double turn, double rho, double margin, FreeAt free_at,
+                      ClearBy clear_by) {
+  if (!std::isfinite(turn) || !free_at(pose)) return false;
+  const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(turn) * rho / (2.0 * margin))));
+  for (int i = 1; i <= steps; ++i) {
+    if (!clear_by(Pose2(pose.x, pose.y, pose.theta + turn * i / steps))) return false;
+  }
+  return true;
+}
 
 }  // namespace chairnav

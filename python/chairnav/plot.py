@@ -141,7 +141,7 @@ def outline_indices(run, spacing: float = 1.0) -> List[int]:
     moved = turned = 0.0
     for k in range(1, len(x)):
         moved += float(np.hypot(x[k] - x[k - 1], y[k] - y[k - 1]))
-        turned += abs(float(np.angle(np.exp(1j * (th[k] - th[k - 1])))))
+        turned += abs(cn.angle_difference(float(th[k]), float(th[k - 1])))
         if moved >= spacing or turned >= 0.5 * np.pi:
             keep.append(k)
             moved = turned = 0.0

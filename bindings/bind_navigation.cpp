@@ -276,6 +276,36 @@ void bind_navigation(py::module_& m) {
           "cells", [](const Scan& s) { return cells_array(s.cells); },
           "grid cells the hits fall in, each once (K, 2) (row, col)");
 
+  py::classh<LaserScan>(m, "LaserScan", guarded(),
+                        "A scan in the layout of ROS sensor_msgs/LaserScan, mounted on the chair.")
+      .def(py::init([](double angle_min, double angle_increment, double range_min, double range_max,
+                       const py::object& ranges, const py::object& mounting) {
+             LaserScan s;
+             s.angle_min = angle_min;
+             s.angle_increment = angle_increment;
+             s.range_min = range_min;
+             s.range_max = range_max;
+             s.ranges = doubles_from(ranges, "ranges");
+             s.mounting = pose_from(mounting, "mounting");
+             s.validate();
+             return s;
+           }),
+           py::kw_only(), py::arg("angle_min"), py::arg("angle_increment"), py::arg("range_min"),
+           py::arg("range_max"), py::arg("ranges"),
+           py::arg("mounting") = py::make_tuple(0.0, 0.0, 0.0),
+           "Beam i at angle_min + i * angle_increment [rad] in the sensor frame; ranges [m] (inf, "
+           "NaN or outside [range_min, range_max]: no return); mounting: the sensor's pose on "
+           "the chair, Pose2 or (x, y, theta) [m, rad].")
+      .def_readonly("angle_min", &LaserScan::angle_min, "[rad]")
+      .def_readonly("angle_increment", &LaserScan::angle_increment, "[rad]")
+      .def_readonly("range_min", &LaserScan::range_min, "[m]")
+      .def_readonly("range_max", &LaserScan::range_max, "[m]")
+      .def_property_readonly(
+          "ranges", [](const LaserScan& s) { return to_array(s.ranges); }, "[m]")
+      .def_readonly("mounting", &LaserScan::mounting)
+      .def("to_scan", &LaserScan::to_scan, py::arg("pose"),
+           "The returns as world hit points for a chair at `pose`.");
+
   py::classh<RangeSensor>(m, "RangeSensor", guarded(), R"doc(
 A planar range finder ray-cast against a world (all its obstacles, known or not).
 
@@ -299,6 +329,14 @@ Each beam is cast with World.ray_cast (FCL broadphase candidates, exact ray-shap
           py::arg("world"), py::arg("pose"), py::arg("grid") = py::none(),
           "Scan `world` from a chair at `pose`; with `grid`, also the cells the hits mark. "
           "Advances the noise generator.")
+      .def(
+          "laser_scan",
+          [](RangeSensor& s, const World& w, const py::object& pose) {
+            return s.laser_scan(w, pose_from(pose, "pose"));
+          },
+          py::arg("world"), py::arg("pose"),
+          "Scan `world` from a chair at `pose` as a ROS lidar driver sends it: a LaserScan whose "
+          "angles and ranges are float32 values (inf: no return). Advances the noise generator.")
       .def("reseed", &RangeSensor::reseed, py::arg("seed"), "Restart the noise generator.");
 
   // ------------------------------------------------------------------------------------------
@@ -385,36 +423,6 @@ or its centre lies within inflation_radius of one (exact distances); the automat
 
   // ------------------------------------------------------------------------------------------
   // The navigation stack fed by a chair's own data
-  py::classh<LaserScan>(m, "LaserScan", guarded(),
-                        "A scan in the layout of ROS sensor_msgs/LaserScan, mounted on the chair.")
-      .def(py::init([](double angle_min, double angle_increment, double range_min, double range_max,
-                       const py::object& ranges, const py::object& mounting) {
-             LaserScan s;
-             s.angle_min = angle_min;
-             s.angle_increment = angle_increment;
-             s.range_min = range_min;
-             s.range_max = range_max;
-             s.ranges = doubles_from(ranges, "ranges");
-             s.mounting = pose_from(mounting, "mounting");
-             s.validate();
-             return s;
-           }),
-           py::kw_only(), py::arg("angle_min"), py::arg("angle_increment"), py::arg("range_min"),
-           py::arg("range_max"), py::arg("ranges"),
-           py::arg("mounting") = py::make_tuple(0.0, 0.0, 0.0),
-           "Beam i at angle_min + i * angle_increment [rad] in the sensor frame; ranges [m] (inf, "
-           "NaN or outside [range_min, range_max]: no return); mounting: the sensor's pose on "
-           "the chair, Pose2 or (x, y, theta) [m, rad].")
-      .def_readonly("angle_min", &LaserScan::angle_min, "[rad]")
-      .def_readonly("angle_increment", &LaserScan::angle_increment, "[rad]")
-      .def_readonly("range_min", &LaserScan::range_min, "[m]")
-      .def_readonly("range_max", &LaserScan::range_max, "[m]")
-      .def_property_readonly(
-          "ranges", [](const LaserScan& s) { return to_array(s.ranges); }, "[m]")
-      .def_readonly("mounting", &LaserScan::mounting)
-      .def("to_scan", &LaserScan::to_scan, py::arg("pose"),
-           "The returns as world hit points for a chair at `pose`.");
-
   py::classh<NavStep>(m, "NavStep", guarded(), "What one control cycle decided.")
       .def_readonly("command", &NavStep::command, "send this until the next cycle")
       .def_property_readonly("status", [](const NavStep& s) { return to_string(s.status); })

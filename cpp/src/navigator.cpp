@@ -17,6 +17,13 @@ std::string point_str(const Vec2& p) {
   return "(" + format_number(p.x()) + ", " + format_number(p.y()) + ")";
 }
 
+// The simulated clock after `steps` periods of `dt` [s], read in whole nanoseconds as a ROS clock
+// is: the stamp a bag stores (integer nanoseconds) reads back as this very double, so a replay
+// hands the stack the times the live run did.
+double clock_reading(long steps, double dt) {
+  return static_cast<double>(std::llround(static_cast<double>(steps) * dt * 1e9)) * 1e-9;
+}
+
 }  // namespace
 
 // The simulated chair around the navigation stack: the true world, the range sensor, the
@@ -95,7 +102,7 @@ struct Navigator::Impl {
                        : unicycle.step(pose, cmd, core.params().dt, core.params().integration);
     last_command = cmd;
     ++steps;
-    t = static_cast<double>(steps) * core.params().dt;
+    t = clock_reading(steps, core.params().dt);
     // 2. The true world decides about contact.
     if (world.collides(footprint(), pose)) {
       const DistanceResult hit = world.nearest(footprint(), pose);

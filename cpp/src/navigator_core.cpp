@@ -114,49 +114,6 @@ void check_inside(const Vec2& p, const Aabb2& bounds, const char* what) {
 
 }  // namespace
 
-void LaserScan::validate() const {
-  require_finite(angle_min, "angle_min");
-  require_finite(angle_increment, "angle_increment");
-  require_non_negative(range_min, "range_min");
-  require_positive(range_max, "range_max");
-  if (range_min > range_max) {
-    throw InvalidArgument("range_min must be at most range_max (" + format_number(range_max) +
-                          "), got " + format_number(range_min));
-  }
-  if (ranges.size() > static_cast<std::size_t>(SensorParams::kMaxBeams)) {
-    throw InvalidArgument("ranges must have at most " + std::to_string(SensorParams::kMaxBeams) +
-                          " beams, got " + std::to_string(ranges.size()));
-  }
-  mounting.validate("mounting");
-}
-
-Scan LaserScan::to_scan(const Pose2& pose) const {
-  validate();
-  pose.validate("pose");
-  Scan s;
-  const Vec2 origin = pose.transform(mounting.position());
-  s.origin = {origin.x(), origin.y(), wrap_angle(pose.theta + mounting.theta)};
-  const std::size_t n = ranges.size();
-  s.angles.resize(n);
-  s.ranges.resize(n);
-  s.hit.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double angle =
-        wrap_angle(s.origin.theta + angle_min + static_cast<double>(i) * angle_increment);
-    const double r = ranges[i];
-    // ROS: inf, NaN and ranges outside [range_min, range_max] are no return.
-    const bool ret = std::isfinite(r) && r >= range_min && r <= range_max;
-    s.angles[i] = angle;
-    s.hit[i] = ret;
-    s.ranges[i] = ret ? r : range_max;
-    if (!ret) continue;
-    s.points.push_back(origin + r * Vec2(std::cos(angle), std::sin(angle)));
-    s.hit_ranges.push_back(r);
-    s.hit_beams.push_back(static_cast<int>(i));
-  }
-  return s;
-}
-
 struct NavigatorCore::Impl {
   Footprint footprint;
   Vec2 goal;

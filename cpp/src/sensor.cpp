@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <unordered_set>
 
@@ -19,6 +20,9 @@ std::uint64_t splitmix64(std::uint64_t& state) {
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
   return z ^ (z >> 31);
 }
+
+// The nearest float32 value: what a sensor_msgs/LaserScan field holds.
+double to_float32(double x) { return static_cast<double>(static_cast<float>(x)); }
 
 // Uniform in (0, 1]: never 0, so log() below stays finite.
 double uniform_open0(std::uint64_t& state) {
@@ -49,15 +53,18 @@ void SensorParams::validate() const {
 RangeSensor::RangeSensor(const SensorParams& params) : params_(params) {
   params_.validate();
   const int n = params_.beams;
-  beam_angles_.resize(n);
   const bool full_circle = params_.field_of_view >= kTwoPi - 1e-9;
-  if (n == 1) {
-    beam_angles_[0] = 0.0;
-  } else {
-    // A full circle would put the last beam on top of the first: spread n beams over 2 pi instead.
-    const double step = full_circle ? params_.field_of_view / n : params_.field_of_view / (n - 1);
-    for (int i = 0; i < n; ++i) beam_angles_[i] = -0.5 * params_.field_of_view + i * step;
+  // A full circle would put the last beam on top of the first: spread n beams over 2 pi instead.
+  // A LaserScan message carries the first angle and the increment as float32, so the beams are
+  // cast along those values: what a bag holds is then exactly what was measured.
+  if (n > 1) {
+    angle_min_ = to_float32(-0.5 * params_.field_of_view);
+    angle_increment_ =
+        to_float32(full_circle ? params_.field_of_view / n : params_.field_of_view / (n - 1));
   }
+  beam_angles_.resize(n);
+  for (int i = 0; i < n; ++i)
+    beam_angles_[i] = angle_min_ + static_cast<double>(i) * angle_increment_;
   reseed(params_.seed);
 }
 
@@ -86,39 +93,83 @@ double RangeSensor::gaussian() {
   return r * std::cos(phi);
 }
 
-Scan RangeSensor::scan(const World& world, const Pose2& pose) {
+LaserScan RangeSensor::laser_scan(const World& world, const Pose2& pose) {
   pose.validate("sensor scan pose");
-  Scan s;
-  s.origin = sensor_pose(pose);
+  LaserScan s;
+  s.angle_min = angle_min_;
+  s.angle_increment = angle_increment_;
+  s.range_min = 0.0;
+  s.range_max = to_float32(params_.max_range);
+  s.mounting = params_.mounting;
   const int n = params_.beams;
-  s.angles.resize(n);
   s.ranges.resize(n);
-  s.hit.resize(n);
-  const Vec2 origin = s.origin.position();
+  const Pose2 o = sensor_pose(pose);
   const bool noisy = params_.range_noise_std > 0.0;
   for (int i = 0; i < n; ++i) {
-    const double angle = wrap_angle(s.origin.theta + beam_angles_[i]);
-    const RayHit h = world.ray_cast(origin, angle, params_.max_range, ObstacleFilter::All);
+    // The direction LaserScan::to_scan gives beam i, so its hit point lies where the ray hit.
+    const double angle =
+        wrap_angle(o.theta + angle_min_ + static_cast<double>(i) * angle_increment_);
+    const RayHit h = world.ray_cast(o.position(), angle, params_.max_range, ObstacleFilter::All);
     // One draw per beam whether it returns or not, so the noise of a beam does not depend on
     // what the other beams saw.
     const double noise = noisy ? params_.range_noise_std * gaussian() : 0.0;
+    s.ranges[i] = h.hit ? to_float32(std::clamp(h.range + noise, 0.0, params_.max_range))
+                        : std::numeric_limits<double>::infinity();
+  }
+  return s;
+}
+
+Scan RangeSensor::scan(const World& world, const Pose2& pose) {
+  return laser_scan(world, pose).to_scan(pose);
+}
+
+void LaserScan::validate() const {
+  require_finite(angle_min, "angle_min");
+  require_finite(angle_increment, "angle_increment");
+  require_non_negative(range_min, "range_min");
+  require_positive(range_max, "range_max");
+  if (range_min > range_max) {
+    throw InvalidArgument("range_min must be at most range_max (" + format_number(range_max) +
+                          "), got " + format_number(range_min));
+  }
+  if (ranges.size() > static_cast<std::size_t>(SensorParams::kMaxBeams)) {
+    throw InvalidArgument("ranges must have at most " + std::to_string(SensorParams::kMaxBeams) +
+                          " beams, got " + std::to_string(ranges.size()));
+  }
+  mounting.validate("mounting");
+}
+
+Scan LaserScan::to_scan(const Pose2& pose) const {
+  validate();
+  pose.validate("pose");
+  Scan s;
+  const Vec2 origin = pose.transform(mounting.position());
+  s.origin = {origin.x(), origin.y(), wrap_angle(pose.theta + mounting.theta)};
+  const std::size_t n = ranges.size();
+  s.angles.resize(n);
+  s.ranges.resize(n);
+  s.hit.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double angle =
+        wrap_angle(s.origin.theta + angle_min + static_cast<double>(i) * angle_increment);
+    const double r = ranges[i];
+    // ROS: inf, NaN and ranges outside [range_min, range_max] are no return.
+    const bool ret = std::isfinite(r) && r >= range_min && r <= range_max;
     s.angles[i] = angle;
-    s.hit[i] = h.hit;
-    if (!h.hit) {
-      s.ranges[i] = params_.max_range;
-      continue;
-    }
-    const double range = std::clamp(h.range + noise, 0.0, params_.max_range);
-    s.ranges[i] = range;
-    s.points.push_back(origin + range * Vec2(std::cos(angle), std::sin(angle)));
-    s.hit_ranges.push_back(range);
-    s.hit_beams.push_back(i);
+    s.hit[i] = ret;
+    s.ranges[i] = ret ? r : range_max;
+    if (!ret) continue;
+    s.points.push_back(origin + r * Vec2(std::cos(angle), std::sin(angle)));
+    s.hit_ranges.push_back(r);
+    s.hit_beams.push_back(static_cast<int>(i));
   }
   return s;
 }
 
 Cell hit_cell(const Scan& scan, std::size_t k, const OccupancyGrid& grid) {
-  const double nudge = 1e-6 * grid.resolution();
+  // The range is a float32 value (LaserScan), up to 2^-24 of itself short of the surface: the
+  // nudge covers that too.
+  const double nudge = 1e-6 * grid.resolution() + 1.2e-7 * scan.hit_ranges[k];
   const double a = scan.angles[scan.hit_beams[k]];
   return grid.world_to_cell(scan.points[k] + nudge * Vec2(std::cos(a), std::sin(a)));
 }

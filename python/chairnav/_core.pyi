@@ -2372,6 +2372,49 @@ class Scan:
         """
         measured range of each beam, max_range when nothing returned (beams,) [m]
         """
+class LaserScan:
+    """
+    A scan in the layout of ROS sensor_msgs/LaserScan, mounted on the chair.
+    """
+    @staticmethod
+    def __new__(c, *args, **kwargs):
+        ...
+    def __init__(self, *, angle_min: typing.SupportsFloat | typing.SupportsIndex, angle_increment: typing.SupportsFloat | typing.SupportsIndex, range_min: typing.SupportsFloat | typing.SupportsIndex, range_max: typing.SupportsFloat | typing.SupportsIndex, ranges: typing.Any, mounting: typing.Any = (0.0, 0.0, 0.0)) -> None:
+        """
+        Beam i at angle_min + i * angle_increment [rad] in the sensor frame; ranges [m] (inf, NaN or outside [range_min, range_max]: no return); mounting: the sensor's pose on the chair, Pose2 or (x, y, theta) [m, rad].
+        """
+    def to_scan(self, pose: Pose2) -> Scan:
+        """
+        The returns as world hit points for a chair at `pose`.
+        """
+    @property
+    def angle_increment(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def angle_min(self) -> float:
+        """
+        [rad]
+        """
+    @property
+    def mounting(self) -> Pose2:
+        ...
+    @property
+    def range_max(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def range_min(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def ranges(self) -> numpy.typing.NDArray[numpy.float64]:
+        """
+        [m]
+        """
 class RangeSensor:
     """
     A planar range finder ray-cast against a world (all its obstacles, known or not).
@@ -2386,6 +2429,10 @@ class RangeSensor:
     def beam_angles(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         Beam directions in the sensor frame (beams,) [rad].
+        """
+    def laser_scan(self, world: World, pose: typing.Any) -> LaserScan:
+        """
+        Scan `world` from a chair at `pose` as a ROS lidar driver sends it: a LaserScan whose angles and ranges are float32 values (inf: no return). Advances the noise generator.
         """
     def reseed(self, seed: typing.SupportsInt | typing.SupportsIndex) -> None:
         """
@@ -2839,49 +2886,6 @@ class NavigatorParams:
     @waypoint_radius.setter
     def waypoint_radius(self, arg1: typing.Any) -> None:
         ...
-class LaserScan:
-    """
-    A scan in the layout of ROS sensor_msgs/LaserScan, mounted on the chair.
-    """
-    @staticmethod
-    def __new__(c, *args, **kwargs):
-        ...
-    def __init__(self, *, angle_min: typing.SupportsFloat | typing.SupportsIndex, angle_increment: typing.SupportsFloat | typing.SupportsIndex, range_min: typing.SupportsFloat | typing.SupportsIndex, range_max: typing.SupportsFloat | typing.SupportsIndex, ranges: typing.Any, mounting: typing.Any = (0.0, 0.0, 0.0)) -> None:
-        """
-        Beam i at angle_min + i * angle_increment [rad] in the sensor frame; ranges [m] (inf, NaN or outside [range_min, range_max]: no return); mounting: the sensor's pose on the chair, Pose2 or (x, y, theta) [m, rad].
-        """
-    def to_scan(self, pose: Pose2) -> Scan:
-        """
-        The returns as world hit points for a chair at `pose`.
-        """
-    @property
-    def angle_increment(self) -> float:
-        """
-        [rad]
-        """
-    @property
-    def angle_min(self) -> float:
-        """
-        [rad]
-        """
-    @property
-    def mounting(self) -> Pose2:
-        ...
-    @property
-    def range_max(self) -> float:
-        """
-        [m]
-        """
-    @property
-    def range_min(self) -> float:
-        """
-        [m]
-        """
-    @property
-    def ranges(self) -> numpy.typing.NDArray[numpy.float64]:
-        """
-        [m]
-        """
 class NavStep:
     """
     What one control cycle decided.

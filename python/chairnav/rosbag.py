@@ -18,12 +18,15 @@ last being the final state, whose command repeats the last one as in the Run):
 
 Time: simulated time t [s] becomes the header stamp and the bag timestamp
 ``EPOCH_NS + round(t * 1e9)`` [ns], so t = 0 is 1 s after the Unix epoch (a stamp of 0 means
-"the latest transform" to tf2, hence not 0 itself). The epoch is also written to the bag's
+"the latest transform" to tf2, hence not 0 itself). The simulated clock reads whole nanoseconds,
+so the stamp read back, ``(ns - EPOCH_NS) * 1e-9``, is the run's t bit for bit. The epoch is also written to the bag's
 ``custom_data`` (``chairnav.epoch_ns``), and the readers subtract it again.
 
 Float64 fields (positions, velocities) round-trip exactly through CDR; the yaw goes through a
 quaternion chosen so that ``2 * atan2(z, w)`` gives the yaw back bit for bit (:func:`_quaternion`).
-LaserScan fields are float32 in ROS: ranges and angles come back rounded to float32.
+LaserScan fields are float32 in ROS, and the simulated sensor measures in float32 as a lidar
+driver does (``RangeSensor.laser_scan``): its angles and ranges reach the bag, and come back, exactly.
+So a replay hands the stack the very poses, stamps and scans of the live run.
 
 The readers (:func:`read_scans`, :func:`read_odometry`, :func:`read_cmd_vel`, :func:`read_plans`,
 :func:`read_map`, :func:`bag_info`) check the bag before they return: a missing directory or
@@ -475,10 +478,6 @@ def _write_run(writer: Any, ts: Any, msgs: _Msgs, run: Any, n: int, world: Any, 
     plans.sort(key=lambda p: p[0])  # stable: the initial plan first at t = 0
 
     p = sensor.params
-    angles = sensor.beam_angles()
-    beams = len(angles)
-    full_circle = p.field_of_view >= 2.0 * math.pi - 1e-9
-    increment = 0.0 if beams == 1 else p.field_of_view / (beams if full_circle else beams - 1)
     dt = float(np.median(np.diff(run.t))) if n > 1 else 0.0
     mx, my, mtheta = (float(v) for v in p.mounting)
     no_intensities = np.zeros(0, dtype=np.float32)
@@ -496,17 +495,19 @@ def _write_run(writer: Any, ts: Any, msgs: _Msgs, run: Any, n: int, world: Any, 
             msgs.transform(ns, FRAMES["base"], FRAMES["scan"], mx, my, mtheta),
         ]))
         put("/odom", ns, msgs.odometry(ns, x, y, th, v, w))
-        scan = sensor.scan(world, cn.Pose2(x, y, th))
-        ranges = np.where(scan.hit, scan.ranges, np.inf).astype(np.float32)
+        # The scan as the navigator got it: its fields are float32 values already, so the bag
+        # holds them exactly.
+        scan = sensor.laser_scan(world, cn.Pose2(x, y, th))
+        ranges = np.asarray(scan.ranges, dtype=np.float32)
         put("/scan", ns, msgs.LaserScan(
             header=msgs.header(ns, FRAMES["scan"]),
-            angle_min=float(angles[0]),
-            angle_max=float(angles[-1]),
-            angle_increment=increment,
+            angle_min=scan.angle_min,
+            angle_max=scan.angle_min + (len(ranges) - 1) * scan.angle_increment,
+            angle_increment=scan.angle_increment,
             time_increment=0.0,  # the simulated scan is instantaneous
             scan_time=dt,  # one scan per control period
-            range_min=0.0,  # the sensor clamps noisy ranges at 0, so 0 is a valid return
-            range_max=float(p.max_range),
+            range_min=scan.range_min,  # the sensor clamps noisy ranges at 0: 0 is a return
+            range_max=scan.range_max,
             ranges=ranges,
             intensities=no_intensities,
         ))

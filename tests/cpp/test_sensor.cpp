@@ -26,20 +26,31 @@ SensorParams params(int beams, double fov, double range, double noise = 0.0,
   return p;
 }
 
+// The nearest float32 value, what a LaserScan field holds.
+double as_float32(double x) { return static_cast<double>(static_cast<float>(x)); }
+
+// How far a float32 range (rounded to nearest) may lie from the exact one, up to range r [m].
+double float32_tolerance(double r) { return std::ldexp(r, -24) + 1e-12; }
+
 }  // namespace
 
 TEST(RangeSensor, BeamAnglesSpreadOverFieldOfViewInclusive) {
   RangeSensor s(params(5, kPi, 3.0));
   const auto a = s.beam_angles();
   ASSERT_EQ(a.size(), 5u);
-  for (int i = 0; i < 5; ++i) EXPECT_NEAR(a[i], -kPi / 2 + i * kPi / 4, 1e-12);
+  // LaserScan's layout: the first angle and the increment are float32 values.
+  EXPECT_EQ(a[0], as_float32(-kPi / 2));
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_NEAR(a[i], -kPi / 2 + i * kPi / 4, 1e-7);
+    EXPECT_EQ(a[i], a[0] + i * as_float32(kPi / 4));
+  }
 }
 
 TEST(RangeSensor, FullCircleDoesNotRepeatTheFirstBeam) {
   RangeSensor s(params(8, 2 * kPi, 3.0));
   const auto a = s.beam_angles();
   ASSERT_EQ(a.size(), 8u);
-  for (int i = 0; i < 8; ++i) EXPECT_NEAR(a[i], -kPi + i * kPi / 4, 1e-12);
+  for (int i = 0; i < 8; ++i) EXPECT_NEAR(a[i], -kPi + i * kPi / 4, 1e-7);
   RangeSensor one(params(1, 1.0, 3.0));
   EXPECT_EQ(one.beam_angles(), std::vector<double>{0.0});
 }
@@ -54,8 +65,8 @@ TEST(RangeSensor, RangesToAWallMatchClosedForm) {
   ASSERT_EQ(scan.points.size(), 61u);
   for (int i = 0; i < 61; ++i) {
     EXPECT_TRUE(scan.hit[i]);
-    EXPECT_NEAR(scan.ranges[i], 2.0 / std::cos(scan.angles[i]), 1e-9);
-    EXPECT_NEAR(scan.points[i].x(), 2.0, 1e-9);
+    EXPECT_NEAR(scan.ranges[i], 2.0 / std::cos(scan.angles[i]), float32_tolerance(3.0));
+    EXPECT_NEAR(scan.points[i].x(), 2.0, float32_tolerance(3.0));
   }
 }
 
@@ -74,7 +85,7 @@ TEST(RangeSensor, RangesToACircleMatchClosedForm) {
     EXPECT_EQ(scan.hit[i], expected) << "beam " << i;
     if (expected) {
       ++hits;
-      EXPECT_NEAR(scan.ranges[i], 3.0 * std::cos(a) - std::sqrt(disc), 1e-9);
+      EXPECT_NEAR(scan.ranges[i], 3.0 * std::cos(a) - std::sqrt(disc), float32_tolerance(3.0));
     } else {
       EXPECT_EQ(scan.ranges[i], 10.0);
     }
@@ -98,7 +109,7 @@ TEST(RangeSensor, SeesOnlyWhatIsWithinMaxRangeAndTheFieldOfView) {
   ASSERT_EQ(scan.points.size(), 11u);
   for (std::size_t k = 0; k < scan.points.size(); ++k) {
     EXPECT_EQ(scan.hit_beams[k], 90 + 55 + static_cast<int>(k));
-    EXPECT_NEAR((scan.points[k] - polar(3.0, 60.0)).norm(), 0.3, 1e-9);
+    EXPECT_NEAR((scan.points[k] - polar(3.0, 60.0)).norm(), 0.3, float32_tolerance(3.0));
   }
 }
 
@@ -122,8 +133,8 @@ TEST(RangeSensor, MountingOffsetMovesAndTurnsTheBeams) {
   EXPECT_NEAR(scan.origin.x, 1.5, 1e-12);
   EXPECT_NEAR(scan.origin.y, 1.0, 1e-12);
   ASSERT_TRUE(scan.hit[0]);
-  EXPECT_NEAR(scan.ranges[0], 4.0, 1e-9);
-  EXPECT_NEAR(scan.points[0].x(), 1.5, 1e-9);
+  EXPECT_NEAR(scan.ranges[0], 4.0, float32_tolerance(4.0));
+  EXPECT_NEAR(scan.points[0].x(), 1.5, float32_tolerance(4.0));
 }
 
 TEST(RangeSensor, MarksTheCellTheObstacleOccupiesEvenOnACellEdge) {
@@ -142,9 +153,10 @@ TEST(RangeSensor, MarksTheCellTheObstacleOccupiesEvenOnACellEdge) {
     EXPECT_TRUE(truth.is_blocked(c)) << to_string(c);
     EXPECT_TRUE(unique.insert({c.row, c.col}).second) << "duplicate " << to_string(c);
   }
-  // Every hit lands in one of the marked cells.
+  // Every hit lands in one of the marked cells (a float32 range stops short of the face by up to
+  // 2^-24 of itself).
   for (const Vec2& p : scan.points) {
-    const Cell c = g.world_to_cell(p + Vec2(1e-9, 0));
+    const Cell c = g.world_to_cell(p + Vec2(1e-6, 0));
     bool found = false;
     for (const Cell& m : scan.cells) found = found || m == c;
     EXPECT_TRUE(found);
@@ -211,6 +223,41 @@ TEST(RangeSensor, NoiseIsSeededGaussianAndCellsStayInsideTheGrid) {
   a.reseed(42);
   b.reseed(42);
   EXPECT_EQ(a.scan(w, Pose2(0, 0, 0)).ranges, b.scan(w, Pose2(0, 0, 0)).ranges);
+}
+
+TEST(RangeSensor, LaserScanIsWhatARosDriverSendsAndScanIsItsHitPoints) {
+  World w;
+  w.add_box({2.5, 0.0}, {1.0, 2.0});
+  w.add_circle({-1.0, 2.0}, 0.4, /*known=*/false);
+  SensorParams p = params(91, 1.5 * kPi, 4.0, 0.01, 3);
+  p.mounting = Pose2(0.3, -0.1, 0.2);
+  RangeSensor a(p), b(p);
+  const Pose2 pose(0.2, -0.3, 0.7);
+  for (int k = 0; k < 3; ++k) {  // the noise advances alike in both
+    const LaserScan ls = a.laser_scan(w, pose);
+    const Scan scan = b.scan(w, pose);
+    EXPECT_EQ(ls.angle_min, b.beam_angles()[0]);
+    EXPECT_EQ(ls.angle_increment, as_float32(1.5 * kPi / 90));
+    EXPECT_EQ(ls.range_min, 0.0);
+    EXPECT_EQ(ls.range_max, 4.0);
+    EXPECT_EQ(ls.mounting.theta, 0.2);
+    ASSERT_EQ(ls.ranges.size(), 91u);
+    int returns = 0;
+    for (int i = 0; i < 91; ++i) {
+      const double r = ls.ranges[i];
+      EXPECT_EQ(std::isinf(r), !scan.hit[i]) << i;
+      if (std::isinf(r)) continue;
+      ++returns;
+      EXPECT_EQ(r, as_float32(r)) << "beam " << i << " is not a float32 value";
+      EXPECT_EQ(r, scan.ranges[i]);
+    }
+    EXPECT_GT(returns, 10);
+    // scan() is the LaserScan's hit points, bit for bit: a bag replay sees what the run saw.
+    const Scan back = ls.to_scan(pose);
+    ASSERT_EQ(back.points.size(), scan.points.size());
+    for (std::size_t i = 0; i < back.points.size(); ++i) EXPECT_EQ(back.points[i], scan.points[i]);
+    EXPECT_EQ(back.angles, scan.angles);
+  }
 }
 
 TEST(RangeSensor, EmptyWorldReturnsNothing) {

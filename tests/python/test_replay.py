@@ -24,14 +24,33 @@ def test_replay_on_the_scenario_gives_the_live_commands(recorded, tmp_path):
     assert r.status == run.status == "reached"
     n = len(r.t)
     assert n >= len(run.t) - 1
-    # The recorded scans are float32 (ROS LaserScan); the perceived boxes sit on cell centres,
-    # so the same cells, the same plans and the same commands come back.
-    np.testing.assert_allclose(r.commands[: n - 1, 0], run.v[: n - 1], atol=1e-9)
-    np.testing.assert_allclose(r.commands[: n - 1, 1], run.w[: n - 1], atol=1e-9)
+    # The simulated lidar measures in float32 as a ROS driver does and the clock reads whole
+    # nanoseconds, so the bag holds exactly what the stack saw: the commands come back bit for bit.
+    np.testing.assert_array_equal(r.commands[: n - 1, 0], run.v[: n - 1])
+    np.testing.assert_array_equal(r.commands[: n - 1, 1], run.w[: n - 1])
+    np.testing.assert_array_equal(r.t, run.t[:n])
     assert r.replans == len(run.replans)
     cmd = list(rosbag.read_cmd_vel(r.bag))
     assert len(cmd) == n
     assert (tmp_path / "replay.png").stat().st_size > 0
+
+
+def test_replay_of_a_fine_grid_run_with_unknown_obstacles_is_bit_exact(tmp_path):
+    # 5 cm cells: costs, the footprint-aware refinement and tight-passage tracking all act on
+    # the scanned hit points, so a last-bit difference in a range would show up here.
+    scn = cn.load_scenario("apartment")
+    run = cn.simulate(scn, planner="pso", seed=2, goal="bed")
+    assert run.status == "reached"
+    assert len(run.replans) >= 1 and run.metrics["refinements"] >= 1
+    assert run.metrics["tracked_fraction"] > 0.0
+    bag = tmp_path / "apt"
+    rosbag.record_run(run, scn, bag)
+    goal = scn.places["bed"]
+    r = replay.replay_bag(bag, goal, tmp_path / "out", scenario=scn, seed=2)
+    assert r.status == "reached" and len(r.t) == len(run.t)
+    np.testing.assert_array_equal(r.commands[:-1, 0], run.v[:-1])
+    np.testing.assert_array_equal(r.commands[:-1, 1], run.w[:-1])
+    assert r.replans == len(run.replans)
 
 
 def test_replay_on_the_bags_own_map_plans_and_commands(recorded, tmp_path):

@@ -142,23 +142,6 @@ struct NavigatorParams {
   void validate() const;
 };
 
-/// A laser scan in the layout of ROS sensor_msgs/LaserScan: beam i points at angle_min + i *
-/// angle_increment in the sensor frame; a range that is inf, NaN or outside [range_min,
-/// range_max] is no return.
-struct LaserScan {
-  double angle_min{0.0};        ///< [rad]
-  double angle_increment{0.0};  ///< [rad]
-  double range_min{0.0};        ///< [m]
-  double range_max{0.0};        ///< [m]
-  std::vector<double> ranges;   ///< [m], one per beam
-  Pose2 mounting;               ///< the sensor's pose in the chair's body frame [m, rad]
-
-  /// Throws InvalidArgument naming the first bad field.
-  void validate() const;
-  /// The scan's returns as world hit points for a chair at `pose` [m, rad].
-  Scan to_scan(const Pose2& pose) const;
-};
-
 /// What one control cycle decided.
 struct NavStep {
   Command command;  ///< send this to the chair until the next cycle [m/s, rad/s]

@@ -43,9 +43,28 @@ struct Scan {
   std::vector<Cell> cells;
 };
 
+/// A laser scan in the layout of ROS sensor_msgs/LaserScan: beam i points at angle_min + i *
+/// angle_increment in the sensor frame; a range that is inf, NaN or outside [range_min,
+/// range_max] is no return. RangeSensor::laser_scan fills it as a ROS driver does: angles and
+/// ranges are float32 values, so a scan written to a bag and read back is the same scan.
+struct LaserScan {
+  double angle_min{0.0};        ///< [rad]
+  double angle_increment{0.0};  ///< [rad]
+  double range_min{0.0};        ///< [m]
+  double range_max{0.0};        ///< [m]
+  std::vector<double> ranges;   ///< [m], one per beam
+  Pose2 mounting;               ///< the sensor's pose in the chair's body frame [m, rad]
+
+  /// Throws InvalidArgument naming the first bad field.
+  void validate() const;
+  /// The scan's returns as world hit points for a chair at `pose` [m, rad].
+  Scan to_scan(const Pose2& pose) const;
+};
+
 /// The grid cell of the scan's k-th hit (k < points.size()). The exact hit point lies on the
-/// obstacle's boundary, often on a cell edge; a nudge along the beam (far below any noise or
-/// resolution) puts it in the cell the obstacle occupies. May be out of the grid's bounds.
+/// obstacle's boundary (to within float32 rounding), often on a cell edge; a nudge along the beam
+/// (far below any noise or resolution) puts it in the cell the obstacle occupies. May be out of the
+/// grid's bounds.
 Cell hit_cell(const Scan& scan, std::size_t k, const OccupancyGrid& grid);
 
 /// A planar range finder. Each beam is cast with World::ray_cast (FCL broadphase for candidates,
@@ -58,13 +77,19 @@ class RangeSensor {
   const SensorParams& params() const { return params_; }
 
   /// Beam directions in the sensor frame [rad]: evenly spread over the field of view, from
-  /// -fov/2 to +fov/2 inclusive; a full circle (fov = 2 pi) does not repeat its first beam.
+  /// -fov/2 to +fov/2 inclusive; a full circle (fov = 2 pi) does not repeat its first beam. Beam i
+  /// is angle_min + i * angle_increment with both rounded to float32 (LaserScan's layout).
   std::vector<double> beam_angles() const;
 
   /// World pose of the sensor on a chair at `pose` [m, rad].
   Pose2 sensor_pose(const Pose2& pose) const;
 
-  /// Scans `world` (all obstacles) from a chair at `pose`. Advances the noise generator.
+  /// Scans `world` (all obstacles) from a chair at `pose` as a ROS lidar driver reports it: beam i
+  /// along angle_min + i * angle_increment, both float32 values; each range (noise added, clamped
+  /// to [0, max_range]) rounded to float32; +inf where nothing returned; range_min 0, range_max
+  /// max_range as float32. Advances the noise generator.
+  LaserScan laser_scan(const World& world, const Pose2& pose);
+  /// The same scan as world hit points: laser_scan(world, pose).to_scan(pose).
   Scan scan(const World& world, const Pose2& pose);
   /// The same, and marks the cells of `grid` the hits fall in (only the grid's geometry is used).
   /// A hit exactly on a cell edge marks the cell beyond it, the one the obstacle lies in.
@@ -79,6 +104,8 @@ class RangeSensor {
   double gaussian();
 
   SensorParams params_;
+  double angle_min_{0.0};  // float32 values, as LaserScan carries them [rad]
+  double angle_increment_{0.0};
   std::vector<double> beam_angles_;
   std::uint64_t rng_state_{0};
   bool has_spare_{false};

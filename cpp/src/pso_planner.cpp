@@ -14,6 +14,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
+PsoOptions PsoParams::default_swarm() {
+  PsoOptions o;
+  o.early_stop_patience = 5;
+  return o;
+}
+
 PsoParams PsoParams::paper() {
   PsoParams p;
   p.swarm = PsoOptions::paper();

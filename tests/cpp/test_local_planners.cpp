@@ -340,7 +340,9 @@ TEST(PsoPlanner, FreeSpaceWaypointAheadGivesZeroTurnAndTheEq10Speed) {
     const double v_star = std::min(0.8, D / 1.5);
     EXPECT_NEAR(c.w, 0.0, 1e-3) << D;
     EXPECT_NEAR(c.v, v_star, 5e-3) << D;
-    EXPECT_NEAR(pso.diagnostics().fitness, improved.alpha1 * std::pow(D - 1.5 * v_star, 2), 1e-4);
+    // The swarm stops once 5 iterations bring nothing: within 2 cm of the end point (f <= 1e-3).
+    EXPECT_NEAR(pso.diagnostics().fitness, improved.alpha1 * std::pow(D - 1.5 * v_star, 2), 1e-3);
+    EXPECT_LE(pso.diagnostics().iterations, 30);
   }
   // With the default comfort cap, from 0.8 m/s it slows by 0.05 m/s per step toward v*.
   PsoPlanner comfy(PsoParams{}, Footprint::rectangle());
@@ -524,14 +526,24 @@ TEST(PsoPlanner, DiagnosticsAddUpToTheFitness) {
   const PlannerDiagnostics& d = pso.diagnostics();
   EXPECT_NEAR(d.fitness, d.distance_term + d.heading_term + d.clearance_term + d.bearing_term,
               1e-12);
-  EXPECT_EQ(d.iterations, 30);
-  EXPECT_EQ(d.evaluations, 100 * 30);
+  // The early stop (5 iterations without improvement) ended the run before the 30th iteration.
+  EXPECT_GT(d.iterations, 5);
+  EXPECT_LT(d.iterations, 30);
+  EXPECT_EQ(d.evaluations, 100 * d.iterations);
   EXPECT_EQ(d.gathered, 1);
   const PsoCandidate e = pso.evaluate(c);
   EXPECT_EQ(e.fitness, d.fitness);
   EXPECT_NEAR(e.heading_term, 0.25 * std::abs(c.w) * 1.5, 1e-12);
   EXPECT_NEAR(e.clearance, w.clearance(pso.footprint(), e.predicted), 1e-9);
   EXPECT_NEAR(e.clearance_term, 0.1 * (1.0 / e.clearance - 1.0), 1e-9);
+  // Without the early stop all 30 iterations run.
+  PsoParams full;
+  full.swarm.early_stop_patience = 0;
+  PsoPlanner all(full, Footprint::rectangle());
+  all.compute({Pose2(0, 0, 0), {0.5, 0.0}}, Vec2(4, 0), w);
+  EXPECT_EQ(all.diagnostics().iterations, 30);
+  EXPECT_EQ(all.diagnostics().evaluations, 100 * 30);
+  EXPECT_LE(all.diagnostics().fitness, d.fitness);
 }
 
 TEST(PsoPlanner, PaperFitnessIsEq10OnTheEulerPredictedPose) {

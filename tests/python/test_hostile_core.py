@@ -155,8 +155,13 @@ def test_ctrl_c_stops_a_run_within_a_second_and_the_navigator_stays_usable():
     rc, out, err = run_isolated("""
         import signal, threading, time, os
         w = cn.World()
+        # A swarm 10x the default's work per step, all iterations run: a run of seconds, so
+        # that the interrupt at 0.5 s always falls inside it.
+        slow = cn.PsoParams()
+        slow.iterations, slow.early_stop_patience = 300, 0
         nav = cn.Navigator(w, ((0, 200), (0, 200)), 0.5, cn.Footprint.circle(0.3), (1, 1, 0),
-                           (199, 199), planner="pso", params=cn.NavigatorParams(max_time=1e5))
+                           (199, 199), planner="pso", planner_params=slow,
+                           params=cn.NavigatorParams(max_time=1e5))
         threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
         t0 = time.perf_counter()
         try:

@@ -50,7 +50,8 @@ def test_contract_example_returns_a_command_within_the_limits():
     assert isinstance(cmd, cn.Command)
     assert 0.0 <= cmd.v <= 0.8 and abs(cmd.w) <= 1.5
     d = pso.diagnostics
-    assert d.feasible and d.iterations == 30 and d.evaluations == 3000
+    # At most 30 iterations: the swarm stops once 5 bring no improvement.
+    assert d.feasible and 5 < d.iterations <= 30 and d.evaluations == 100 * d.iterations
     terms = d.distance_term + d.heading_term + d.clearance_term + d.bearing_term
     assert d.fitness == pytest.approx(terms)
     predicted = pso.evaluate(cmd).predicted

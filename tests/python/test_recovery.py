@@ -61,7 +61,7 @@ def test_without_reverse_recovery_the_chair_never_reverses():
 
 def test_without_recoveries_it_still_says_why_it_stopped():
     run = cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0,
-                      navigator={"recovery": False})
+                      navigator={"recovery": False, **UNTRACKED})
     assert run.status == "stuck" and run.metrics["recoveries"] == 0
     assert run.reason.startswith("no progress for 30 s") and "after" not in run.reason
     assert set(run.recovery) == {"none"}

@@ -62,11 +62,15 @@ struct PsoParams : PlannerParamsBase {
   static constexpr long long kMaxEvaluationsPerStep = 300000;
   static constexpr int kMaxHorizonSteps = 1000;  ///< the longest prediction horizon [periods]
 
-  /// The swarm, Eqs. (4)-(7): N = 100 particles (the paper's), 30 iterations (particles x
+  /// The swarm, Eqs. (4)-(7): N = 100 particles (the paper's), at most 30 iterations (particles x
   /// iterations fitness calls per step), the constriction update (Clerc & Kennedy 2002), which
   /// converges; the paper's rule (no inertia) is PsoVariant::Paper. Its seed is the planner's
-  /// random stream; reset() restarts it.
-  PsoOptions swarm{};
+  /// random stream; reset() restarts it. The swarm stops early once its best has not improved
+  /// for 5 iterations (paper(): never, all 30 run): on all 400 worlds of mixed-400 that gave 333
+  /// arrivals against 332 with all 30 iterations, at 0.72 against 1.04 ms per control step
+  /// (median); a patience of 3 gave 327 (`chairnav bench mixed-400 --param
+  /// pso.early_stop_patience=0,3,5 --max-time 120`).
+  PsoOptions swarm{default_swarm()};
 
   // --- the fitness, Eq. (10) ------------------------------------------------------------------
   /// alpha1, weight of d_f [1/m^2]. The paper gives no values for alpha1..alpha3; ours make d_f of
@@ -124,6 +128,8 @@ struct PsoParams : PlannerParamsBase {
   /// period, Eq. (10) with alpha3 / rho against every obstacle, no option beyond the paper;
   /// 100 particles, 30 iterations, dt 0.1 s, the default weights.
   static PsoParams paper();
+  /// The default swarm: PsoOptions' defaults with early_stop_patience 5.
+  static PsoOptions default_swarm();
   /// Throws InvalidArgument naming the first bad field.
   void validate() const;
 };

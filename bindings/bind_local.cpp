@@ -116,6 +116,8 @@ void bind_local(py::module_& m) {
       .def_readonly("bearing_term", &PlannerDiagnostics::bearing_term,
                     "PSO option: bearing_weight |bearing error|")
       .def_readonly("velocity_term", &PlannerDiagnostics::velocity_term, "DWA: weighted velocity")
+      .def_readonly("change_term", &PlannerDiagnostics::change_term,
+                    "PSO option: the command-change penalty")
       .def_readonly("clearance", &PlannerDiagnostics::clearance,
                     "predicted clearance of the chosen command [m] (inf: nothing within range)")
       .def_readonly("iterations", &PlannerDiagnostics::iterations)
@@ -300,6 +302,7 @@ void bind_local(py::module_& m) {
       .def_readonly("heading_term", &PsoCandidate::heading_term)
       .def_readonly("clearance_term", &PsoCandidate::clearance_term)
       .def_readonly("bearing_term", &PsoCandidate::bearing_term)
+      .def_readonly("change_term", &PsoCandidate::change_term)
       .def_readonly("clearance", &PsoCandidate::clearance, "rho at the predicted pose [m]")
       .def_readonly("collision", &PsoCandidate::collision)
       .def_readonly("predicted", &PsoCandidate::predicted, "predicted pose after the horizon");

@@ -90,7 +90,11 @@ struct FieldList<PsoParams> {
             desc("comfort_max_dv", &P::comfort_max_dv, "[m/s per step] (inf: off)"),
             desc("comfort_max_dw", &P::comfort_max_dw, "[rad/s per step] (inf: off)"),
             desc("max_lateral_acceleration", &P::max_lateral_acceleration,
-                 "lateral comfort cap |v w| [m/s^2], a penalty beyond it (inf: off)")),
+                 "lateral comfort cap |v w| [m/s^2], a penalty beyond it (inf: off)"),
+            desc("change_weight_v", &P::change_weight_v,
+                 "command-change penalty on (v - v_last)^2 [1/(m/s)^2] (0: off)"),
+            desc("change_weight_w", &P::change_weight_w,
+                 "command-change penalty on (w - w_last)^2 [1/(rad/s)^2] (0: off)")),
         planner_tail_fields());
   }
 };
@@ -229,6 +233,9 @@ struct FieldList<NavigatorParams> {
              "steer to a carrot on the refined path instead of the way-points"),
         desc("refine_horizon", &N::refine_horizon, "refine this much of the path ahead [m]"),
         desc("lookahead", &N::lookahead, "the carrot's distance along the path [m]"),
+        desc("waypoint_lookahead", &N::waypoint_lookahead,
+             "steer to the point this far along the way-points (0: the way-point; negative: "
+             "the planner's choice) [m]"),
         desc("fine_grid_resolution", &N::fine_grid_resolution,
              "costs and refinement only on grids at least this fine [m/cell]"),
         desc("track_tight", &N::track_tight,
@@ -236,6 +243,8 @@ struct FieldList<NavigatorParams> {
         desc("tight_clearance", &N::tight_clearance,
              "a passage is tight where the path's outline comes this close to an obstacle [m]"),
         desc("tight_speed", &N::tight_speed, "top speed in a tight passage [m/s]"),
+        desc("tight_acceleration", &N::tight_acceleration,
+             "the tracker's speed changes by at most this, except to stop [m/s^2]"),
         desc("switch_on_line_of_sight", &N::switch_on_line_of_sight,
              "switch once the next way-point is in straight view"),
         desc("safety_stop", &N::safety_stop, "the chair's bumper"),

@@ -232,6 +232,10 @@ bool GlobalPath::lane_is_clear(const Vec2& a, const Vec2& b) const {
   return true;
 }
 
+bool GlobalPath::in_view(const Vec2& a, const Vec2& b) const {
+  return !dstar_ || (line_of_sight(dstar_->grid(), a, b) && lane_is_clear(a, b));
+}
+
 void GlobalPath::switch_waypoints(const Pose2& pose) {
   const Vec2 p = pose.position();
   while (wp_index_ + 1 < static_cast<int>(waypoints_.size())) {
@@ -245,8 +249,7 @@ void GlobalPath::switch_waypoints(const Pose2& pose) {
       next = dir.squaredNorm() > 0.0 && (p - wp).dot(dir) >= 0.0;
     }
     if (!next && following_.switch_on_line_of_sight && dstar_) {
-      next = line_of_sight(dstar_->grid(), p, waypoints_[wp_index_ + 1]) &&
-             lane_is_clear(p, waypoints_[wp_index_ + 1]);
+      next = in_view(p, waypoints_[wp_index_ + 1]);
     }
     if (!next) break;
     ++wp_index_;

@@ -50,6 +50,7 @@ void NavigatorParams::validate() const {
   limits.validate();
   require_positive(goal_tolerance, "goal_tolerance");
   require_non_negative(waypoint_radius, "waypoint_radius");
+  require_finite(waypoint_lookahead, "waypoint_lookahead");  // negative: the planner's choice
   require_positive(max_time, "max_time");
   // The step count must fit its integer; a billion steps is already days of simulation.
   if (max_time / dt > 1e9) {
@@ -64,6 +65,7 @@ void NavigatorParams::validate() const {
   refinement_params(*this).validate();
   require_non_negative(tight_clearance, "tight_clearance");
   TrackerParams{tight_speed}.validate();
+  require_positive(tight_acceleration, "tight_acceleration");
   smoother.validate();
 }
 
@@ -204,6 +206,39 @@ struct NavigatorCore::Impl {
   // The local planner's target without a refined path: the current way-point (the goal
   // when D* Lite has none).
   Vec2 waypoint() const { return global.waypoints().empty() ? goal : global.current(); }
+  // The local planner's target along the way-points: waypoint_lookahead [m] along the polyline
+  // from the chair through the current way-point and the rest (the last one at most). Past the
+  // current way-point it must be in view (GlobalPath::in_view): a carrot across an obstacle's
+  // corner would pull the planner into it, so it moves back along the polyline, bisected, to
+  // the farthest point in view (the current way-point itself at worst).
+  Vec2 waypoint_carrot() const {
+    const auto& wps = global.waypoints();
+    const double L = params.waypoint_lookahead >= 0.0 ? params.waypoint_lookahead
+                                                      : planner->preferred_lookahead();
+    if (wps.empty() || L <= 0.0 || !global.planning()) return waypoint();  // no path: the goal
+    const Vec2 p = pose.position();
+    const std::size_t first = static_cast<std::size_t>(global.waypoint_index());
+    const double to_current = (wps[first] - p).norm();
+    if (L <= to_current) return p + (L / to_current) * (wps[first] - p);
+    auto along = [&](double s) {  // the point s [m] along the polyline from the chair
+      Vec2 from = p;
+      for (std::size_t k = first; k < wps.size(); ++k) {
+        const double len = (wps[k] - from).norm();
+        if (len >= s) return Vec2(from + (s / len) * (wps[k] - from));
+        s -= len;
+        from = wps[k];
+      }
+      return wps.back();
+    };
+    const Vec2 carrot = along(L);
+    if (global.in_view(p, carrot)) return carrot;
+    double lo = to_current, hi = L;
+    for (int k = 0; k < 5; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (global.in_view(p, along(mid)) ? lo : hi) = mid;
+    }
+    return along(lo);
+  }
 
   // The D* Lite path from the cell nearest the chair on, as cell centres [m]; its cells in `ahead`.
   std::vector<Vec2> path_ahead(std::vector<Cell>& ahead) const {
@@ -387,6 +422,7 @@ struct NavigatorCore::Impl {
         const double bearing = angle_difference(to, pose.theta);
         const bool turn_free = std::abs(bearing) > tracker.align && pivot_clear(bearing);
         desired = track_path(pose, target, ref.stop, turn_free, tracker, params.limits);
+        desired = comfortable(desired);
       } else {
         desired = planner->compute({pose, last_command}, target, map.perceived());
       }
@@ -413,6 +449,30 @@ struct NavigatorCore::Impl {
 
   RecoveryKind last_recovery{RecoveryKind::None};
   TrackerParams tracker;
+
+  // The tracker's command with its speed change held to tight_acceleration, on the same arc (w
+  // scaled with v). Slowing gently must not make the arc's lateral acceleration v w exceed
+  // tight_acceleration either: there it slows as the tracker asked, never below that. A turn
+  // on the spot asked for at speed (the carrot lies far off the heading as the tracker takes
+  // over) brakes at tight_acceleration while turning that way, within the lateral cap; the
+  // bumper still stops it short of anything it perceives.
+  Command comfortable(const Command& c) const {
+    const double a = params.tight_acceleration;
+    const double dv = a * params.dt;
+    if (c.v <= 0.0) {
+      if (last_command.v <= dv) return c;
+      const double v = last_command.v - dv;
+      return {v, std::clamp(c.w, -a / v, a / v)};
+    }
+    const double lo = last_command.v - dv, hi = std::max(last_command.v, 0.0) + dv;
+    double v = std::clamp(c.v, lo, hi);
+    const double kappa = std::abs(c.w) / c.v;
+    if (kappa > 0.0) {
+      const double cap = std::min(std::sqrt(a / kappa), params.limits.max_angular_velocity / kappa);
+      v = std::min(v, std::max(c.v, cap));
+    }
+    return {v, c.w * (v / c.v)};
+  }
   std::size_t pivot_retry_{static_cast<std::size_t>(-1)};  // searches() after the last retry
 
   // What drives this step and toward what: the local planner to the carrot on the refined path
@@ -426,10 +486,15 @@ struct NavigatorCore::Impl {
   };
   Steer steer() {
     Steer out;
-    out.ref.carrot = waypoint();
+    out.ref.carrot = waypoint_carrot();
     if (!refined.valid()) return out;
     refined.locate(pose);  // the pose nearest the chair, for tight(), remaining(), reference()
-    const bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, 1.0);
+    bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, 1.0);
+    // A pivot ahead is the tracker's too: no local planner turns on the spot, and it needs
+    // room to slow down for it (the PSO would drive up to it at full speed).
+    if (params.track_tight && !tight) {
+      tight = std::isfinite(refined.reference(pose, 1.0).pivot_distance);
+    }
     if (!tight && !params.follow_refined_path && !footprint_only) return out;
     for (int attempt = 0; attempt < 2; ++attempt) {
       if (attempt > 0) refined.locate(pose);  // a new path
@@ -441,7 +506,7 @@ struct NavigatorCore::Impl {
       pivot_retry_ = refined.searches();
       if (!refined.valid()) {
         out = Steer{};
-        out.ref.carrot = waypoint();
+        out.ref.carrot = waypoint_carrot();
         return out;
       }
     }

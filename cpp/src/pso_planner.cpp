@@ -34,6 +34,8 @@ PsoParams PsoParams::paper() {
   p.comfort_max_dv = kInf;
   p.comfort_max_dw = kInf;
   p.max_lateral_acceleration = kInf;
+  p.change_weight_v = 0.0;
+  p.change_weight_w = 0.0;
   return p;
 }
 
@@ -61,6 +63,8 @@ void PsoParams::validate() const {
   }
   detail::require_positive_or_inf(influence_distance, "influence_distance");
   require_non_negative(bearing_weight, "bearing_weight");
+  require_non_negative(change_weight_v, "change_weight_v");
+  require_non_negative(change_weight_w, "change_weight_w");
   detail::require_positive_or_inf(comfort_max_dv, "comfort_max_dv");
   detail::require_positive_or_inf(comfort_max_dw, "comfort_max_dw");
   detail::require_positive_or_inf(max_lateral_acceleration, "max_lateral_acceleration");
@@ -83,6 +87,7 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   }
   pose_ = state.pose;
   waypoint_ = waypoint;
+  last_ = state.last_command;
   window_ = CommandWindow::around(params_.limits, state.last_command, params_.dt,
                                   params_.comfort_max_dv, params_.comfort_max_dw);
   const Vec2 to_goal = waypoint - pose_.position();
@@ -155,7 +160,9 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   }
   // The clearance term is >= 0 and a collision is +inf: above the bound, the cheap terms are
   // already a valid answer (see ObjectiveRef).
-  c.fitness = c.distance_term + c.heading_term + c.bearing_term;
+  const double dv = v - last_.v, dw = w - last_.w;
+  c.change_term = params_.change_weight_v * dv * dv + params_.change_weight_w * dw * dw;
+  c.fitness = c.distance_term + c.heading_term + c.bearing_term + c.change_term;
   const double lateral = std::abs(v * w);
   if (lateral > params_.max_lateral_acceleration) {
     c.fitness += PsoParams::kLateralPenalty * (lateral - params_.max_lateral_acceleration);
@@ -240,6 +247,7 @@ Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, con
   diagnostics_.heading_term = best.heading_term;
   diagnostics_.clearance_term = best.clearance_term;
   diagnostics_.bearing_term = best.bearing_term;
+  diagnostics_.change_term = best.change_term;
   diagnostics_.clearance = best.clearance;
   return out;
 }

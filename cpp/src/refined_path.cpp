@@ -215,6 +215,7 @@ PathReference RefinedPath::reference(const Pose2& pose, double lookahead) const 
     if (turn >= params_.pivot_threshold && std::abs(left) > params_.pivot_done) {
       ref.carrot = poses[k].position();
       ref.stop = (p - ref.carrot).norm();
+      ref.pivot_distance = ref.stop;
       if (ref.stop <= params_.pivot_reach) {
         ref.pivot = true;
         ref.heading = poses[last].theta;

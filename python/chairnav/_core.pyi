@@ -944,6 +944,11 @@ class PlannerDiagnostics:
         PSO option: bearing_weight |bearing error|
         """
     @property
+    def change_term(self) -> float:
+        """
+        PSO option: the command-change penalty
+        """
+    @property
     def clearance(self) -> float:
         """
         predicted clearance of the chosen command [m] (inf: nothing within range)
@@ -1146,7 +1151,7 @@ class PsoParams(PlannerParamsBase):
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, particles, iterations, variant, inertia, cognitive, social, max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed, alpha1, alpha2, alpha3, horizon_steps, integration, check_arc, influence_distance, bearing_weight, warm_start, brake_candidate, comfort_max_dv, comfort_max_dw, max_lateral_acceleration, safety_margin, clearance_backend. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, particles, iterations, variant, inertia, cognitive, social, max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed, alpha1, alpha2, alpha3, horizon_steps, integration, check_arc, influence_distance, bearing_weight, warm_start, brake_candidate, comfort_max_dv, comfort_max_dw, max_lateral_acceleration, change_weight_v, change_weight_w, safety_margin, clearance_backend. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -1199,6 +1204,22 @@ class PsoParams(PlannerParamsBase):
         """
     @brake_candidate.setter
     def brake_candidate(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def change_weight_v(self) -> float:
+        """
+        command-change penalty on (v - v_last)^2 [1/(m/s)^2] (0: off)
+        """
+    @change_weight_v.setter
+    def change_weight_v(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def change_weight_w(self) -> float:
+        """
+        command-change penalty on (w - w_last)^2 [1/(rad/s)^2] (0: off)
+        """
+    @change_weight_w.setter
+    def change_weight_w(self, arg1: typing.Any) -> None:
         ...
     @property
     def check_arc(self) -> bool:
@@ -1848,6 +1869,9 @@ class PsoCandidate:
         ...
     @property
     def bearing_term(self) -> float:
+        ...
+    @property
+    def change_term(self) -> float:
         ...
     @property
     def clearance(self) -> float:
@@ -2608,7 +2632,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2847,6 +2871,14 @@ class NavigatorParams:
     def switch_on_line_of_sight(self, arg1: typing.Any) -> None:
         ...
     @property
+    def tight_acceleration(self) -> float:
+        """
+        the tracker's speed changes by at most this, except to stop [m/s^2]
+        """
+    @tight_acceleration.setter
+    def tight_acceleration(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def tight_clearance(self) -> float:
         """
         a passage is tight where the path's outline comes this close to an obstacle [m]
@@ -2877,6 +2909,14 @@ class NavigatorParams:
         """
     @use_global_planner.setter
     def use_global_planner(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def waypoint_lookahead(self) -> float:
+        """
+        steer to the point this far along the way-points (0: the way-point; negative: the planner's choice) [m]
+        """
+    @waypoint_lookahead.setter
+    def waypoint_lookahead(self, arg1: typing.Any) -> None:
         ...
     @property
     def waypoint_radius(self) -> float:

@@ -518,6 +518,39 @@ TEST(PsoPlanner, ControlStepAllocatesNothingAfterWarmUp) {
   }
 }
 
+TEST(PsoPlanner, CommandChangePenaltyIsItsClosedFormAndHoldsTheLastCommand) {
+  World w;
+  w.add_box({2.0, 0.8}, {0.5, 0.5});
+  PsoParams p;
+  p.change_weight_v = 3.0;
+  p.change_weight_w = 50.0;
+  p.comfort_max_dw = kInf;  // so that the turn is the swarm's choice, not the window's edge
+  PsoPlanner pso(p, Footprint::rectangle());
+  const PlannerState state{Pose2(0, 0, 0), {0.4, 0.0}};
+  const Command c = pso.compute(state, Vec2(4, -0.6), w);
+  const PsoCandidate e = pso.evaluate(c);
+  EXPECT_NEAR(e.change_term, 3.0 * std::pow(c.v - 0.4, 2) + 50.0 * std::pow(c.w, 2), 1e-15);
+  EXPECT_NEAR(e.fitness,
+              e.distance_term + e.heading_term + e.clearance_term + e.bearing_term + e.change_term,
+              1e-12);
+  EXPECT_EQ(pso.diagnostics().change_term, e.change_term);
+  // The same step without the penalty turns harder toward the way-point: the penalty keeps the
+  // command nearer the last one.
+  PsoParams q;
+  q.comfort_max_dw = kInf;
+  PsoPlanner free_pso(q, Footprint::rectangle());
+  const Command f = free_pso.compute(state, Vec2(4, -0.6), w);
+  EXPECT_EQ(free_pso.diagnostics().change_term, 0.0);
+  EXPECT_LT(std::abs(c.w), std::abs(f.w) - 0.01) << c.w << " " << f.w;
+  for (const char* field : {"change_weight_v", "change_weight_w"}) {
+    PsoParams bad;
+    (std::string(field) == "change_weight_v" ? bad.change_weight_v : bad.change_weight_w) = -1.0;
+    chairnav::testing::expect_throw_message([&] { bad.validate(); }, field);
+  }
+  EXPECT_EQ(PsoParams::paper().change_weight_v, 0.0);
+  EXPECT_EQ(PsoParams::paper().change_weight_w, 0.0);
+}
+
 TEST(PsoPlanner, DiagnosticsAddUpToTheFitness) {
   World w;
   w.add_box({2.0, 0.8}, {0.5, 0.5});

@@ -32,6 +32,7 @@ class PursuitPlanner : public LocalPlanner {
   }
   void reset() override { ++resets_; }
   std::string name() const override { return "pursuit"; }
+  double preferred_lookahead() const override { return 0.0; }  // it heads for the way-point
   const PlannerParamsBase& base_params() const override { return base_; }
   PlannerParamsBase base_;
   int calls_{0};
@@ -507,6 +508,70 @@ TEST(Navigator, SwitchesToTheNextWaypointOnceItIsInView) {
   }
 }
 
+TEST(Navigator, WaypointLookaheadSteersToThePointThatFarAlongTheWaypoints) {
+  // Around a block's corner: at every step the target handed to the local planner lies
+  // waypoint_lookahead along the polyline chair -> current way-point -> the rest (the last
+  // way-point when less is left), or, where that point is hidden behind the corner, nearer
+  // along the polyline but past the current way-point only while in view; and it moves without
+  // the jump a way-point switch makes.
+  World w;
+  w.add_box({2.5, 0.0}, {3.0, 2.0});
+  for (const double L : {0.0, 1.5}) {
+    NavigatorParams p = nav_params(20.0);
+    p.waypoint_lookahead = L;
+    p.cost_weight = 0.0;
+    Navigator nav =
+        make(w, Pose2(0, -3, kPi / 2), {2.5, 3.0}, std::make_unique<PursuitPlanner>(), sensor(), p);
+    EXPECT_EQ(nav.run(), NavStatus::Reached) << nav.reason();
+    const std::vector<Vec2> wps = nav.initial_plan().waypoints;
+    ASSERT_GE(wps.size(), 2u);
+    double largest_jump = 0.0;
+    int hidden = 0;
+    const auto& s = nav.samples();
+    for (std::size_t k = 0; k + 1 < s.size(); ++k) {
+      const NavSample& x = s[k];
+      const Vec2 chair = x.pose.position();
+      if (L == 0.0) {
+        EXPECT_EQ(x.waypoint, wps[x.waypoint_index]) << k;
+      } else {
+        // The carrot's arc length along the polyline from the chair, and that it lies on it.
+        Vec2 from = chair;
+        double arc = 0.0, found = -1.0;
+        for (std::size_t i = x.waypoint_index; i < wps.size() && found < 0.0; ++i) {
+          const Vec2 seg = wps[i] - from;
+          const double len = seg.norm();
+          const double t =
+              len > 0.0 ? std::clamp((x.waypoint - from).dot(seg) / (len * len), 0.0, 1.0) : 0.0;
+          if ((from + t * seg - x.waypoint).norm() < 1e-9) found = arc + t * len;
+          arc += len;
+          from = wps[i];
+        }
+        ASSERT_GE(found, 0.0) << "step " << k << ": the carrot is off the polyline";
+        const double to_current = (wps[x.waypoint_index] - chair).norm();
+        const bool goal_near = arc < L;
+        if (found < L - 1e-9 && !(goal_near && x.waypoint == wps.back())) {
+          // Nearer than L: only where the point L along is hidden, never nearer than the
+          // current way-point, and what it steers to is in view.
+          ++hidden;
+          EXPECT_GE(found, to_current - 1e-9) << k;
+          EXPECT_TRUE(line_of_sight(nav.cspace_grid(), chair, x.waypoint)) << k;
+        } else {
+          EXPECT_NEAR(found, std::min(L, arc), 1e-9) << k;
+        }
+      }
+      if (k > 0) largest_jump = std::max(largest_jump, (x.waypoint - s[k - 1].waypoint).norm());
+    }
+    // A switch moves a bare way-point target by metres; the carrot moves by decimetres a
+    // step, a switch included.
+    if (L > 0.0) {
+      EXPECT_LT(largest_jump, 0.8);
+      EXPECT_GT(hidden, 0) << "the corner never hid the point L along";
+    } else {
+      EXPECT_GT(largest_jump, 1.0);
+    }
+  }
+}
+
 TEST(Navigator, SensedBoxesNeverOverlapTheChairWhereItStands) {
   // On a 1 m grid a sensed cell is wider than the gap between the chair and an unknown post
   // beside its way: the box covering that cell would overlap the chair, so a small box at the
@@ -573,6 +638,29 @@ TEST(Navigator, TracksTheFootprintPathThroughATightDoor) {
   EXPECT_LT(min_y_tracked, 0.1);  // it was tracking in the door itself
   expect_within_limits(nav);
   for (const NavSample& s : nav.samples()) EXPECT_GT(s.clearance, 0.0);
+  // A passenger's ride (the chair's own limits are unbounded here): while tracking, the speed
+  // changes by at most tight_acceleration per second, or drops to 0 from a crawl (the approach
+  // to a pivot: 0.8/s times the 0.1 m pivot reach, a step before) to turn on the spot, or faster
+  // only to keep the lateral acceleration v w within tight_acceleration on a sharp arc.
+  const NavigatorParams p = fine_params();
+  const double a = p.tight_acceleration, dv = a * p.dt;
+  const auto& s = nav.samples();
+  int stops = 0, sharp = 0;
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    if (!s[k].tracked || s[k].safety_stop) continue;
+    const Command& c = s[k].command;
+    const double change = c.v - s[k - 1].command.v;
+    if (c.v == 0.0) {
+      stops += s[k - 1].command.v > 0.0;
+      EXPECT_LE(s[k - 1].command.v, 0.1) << k;
+    } else if (std::abs(change) > dv + 1e-12) {
+      ++sharp;
+      EXPECT_LT(change, 0.0) << k;
+      EXPECT_LE(std::abs(c.v * c.w), a + 1e-9) << k;
+    }
+  }
+  EXPECT_GT(stops, 0);  // it did turn on the spot on the way
+  EXPECT_LE(sharp, 3);
 }
 
 TEST(Navigator, NoPathOnTheInflatedGridIsCheckedWithTheTrueOutline) {

@@ -125,6 +125,7 @@ TEST(RefinedPath, APivotOnThePathIsMadeWhereThePathMakesIt) {
   ASSERT_TRUE(ref.pivot);
   EXPECT_EQ(ref.carrot, start.position());
   EXPECT_EQ(ref.stop, 0.0);
+  EXPECT_EQ(ref.pivot_distance, 0.0);
   // The signed turn ends at the pivot's last heading, and the outline has room for it.
   EXPECT_NEAR(angle_difference(wrap_angle(start.theta + ref.turn), ref.heading), 0.0, 1e-9);
   EXPECT_GE(std::abs(ref.turn), RefinementParams{}.pivot_threshold);
@@ -139,6 +140,7 @@ TEST(RefinedPath, APivotOnThePathIsMadeWhereThePathMakesIt) {
   const Pose2 turned(start.x, start.y, ref.heading);
   const PathReference after = refined.follow(turned);
   EXPECT_FALSE(after.pivot);
+  EXPECT_TRUE(std::isinf(after.pivot_distance));  // no pivot left within the look-ahead
   EXPECT_GT((after.carrot - start.position()).norm(), 0.5);
   EXPECT_LT(refined.remaining(), before - 0.3 * 0.5 * std::abs(ref.turn) + 1e-9);
 }

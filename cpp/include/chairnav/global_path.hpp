@@ -52,6 +52,10 @@ class GlobalPath {
   /// Moves to the next way-point while the chair at `pose` has reached, passed or (with
   /// switch_on_line_of_sight) sees the following one along a lane clear of perceived obstacles.
   void switch_waypoints(const Pose2& pose);
+  /// Whether the chair can drive straight from `a` to `b` [m]: a line of sight on the c-space
+  /// grid and a lane of half-width inflation radius clear of the perceived obstacles (always
+  /// true without planning).
+  bool in_view(const Vec2& a, const Vec2& b) const;
 
   bool planning() const { return dstar_.has_value(); }
   const Cell& goal_cell() const { return goal_cell_; }

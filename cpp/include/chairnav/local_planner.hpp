@@ -40,6 +40,7 @@ struct PlannerDiagnostics {
   bool feasible{true};
   double bearing_term{0.0};   ///< PSO option beyond the paper: bearing_weight * |bearing error|
   double velocity_term{0.0};  ///< DWA: weighted velocity score
+  double change_term{0.0};    ///< PSO option: the command-change penalty
   int gathered{0};            ///< obstacles gathered near the chair for this step
 };
 
@@ -59,6 +60,11 @@ class LocalPlanner {
   virtual std::string name() const = 0;
   /// The parameters shared by every planner (dt, limits, safety margin, clearance backend).
   virtual const PlannerParamsBase& base_params() const = 0;
+  /// How far along the way-points this planner's target should lie [m] when the navigator
+  /// leaves that to the planner (NavigatorParams.waypoint_lookahead < 0): a carrot 1.5 m along
+  /// for a planner that scores its own commands (PSO, DWA, the potential field), 0 (the
+  /// way-point itself) for one that looks ahead by itself (pure pursuit).
+  virtual double preferred_lookahead() const { return 1.5; }
   /// Control period the planner plans for [s]; the navigator steps with the same.
   double dt() const { return base_params().dt; }
   /// Limits the planner's commands keep; the navigator's may not be tighter.

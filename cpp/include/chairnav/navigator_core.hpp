@@ -67,6 +67,15 @@ struct NavigatorParams {
   /// way-point beside a wall (its front overhangs the axle), so waiting to come within the
   /// radius can stall it there.
   bool switch_on_line_of_sight{true};
+  /// Without a refined path to follow, the local planner steers to the point this far along the
+  /// way-points' polyline from the chair (through the current way-point and on) instead of to
+  /// the current way-point itself, so that switching way-points is not a step in its target
+  /// [m]; 0: the way-point; negative: the local planner's preference
+  /// (LocalPlanner::preferred_lookahead: 1.5 m, pure pursuit 0). With 1.5 m (PSO, seed 0)
+  /// paper-case1's w band went from 1.26 to 1.00 rad/s and its path from 19.62 to 19.31 m,
+  /// paper-fig1's band from 1.24 to 1.07; on all 400 worlds of mixed-400 PSO reached 334
+  /// against 331 with 0 and 326 with 2 m.
+  double waypoint_lookahead{-1.0};
   double max_time{300.0};         ///< a run ends with timeout after this long [s]
   bool use_global_planner{true};  ///< false: no D* Lite; the goal is the only way-point
   double inflation_radius{-1.0};  ///< c-space inflation [m]; negative: automatic (see above)
@@ -97,13 +106,17 @@ struct NavigatorParams {
   double lookahead{0.8};             ///< [m]
   double fine_grid_resolution{0.1};  ///< [m/cell] costs and refinement only on grids this fine
   /// Tight passages (path_tracker.hpp): where the refined path's outline, grown by
-  /// tight_clearance, meets an obstacle within 1 m ahead of the chair (or 0.3 m behind), the
-  /// navigator tracks that path itself at up to tight_speed, turning on the spot where it
-  /// pivots, instead of the local planner; the local planner drives everywhere else. Needs the
-  /// refinement (refine_path, a fine grid).
+  /// tight_clearance, meets an obstacle within 1 m ahead of the chair (or 0.3 m behind), or the
+  /// path turns on the spot within 1 m, the navigator tracks that path itself at up to
+  /// tight_speed, turning on the spot where it pivots, instead of the local planner; the local
+  /// planner drives everywhere else. Needs the refinement (refine_path, a fine grid).
   bool track_tight{true};
   double tight_clearance{0.15};  ///< [m]
   double tight_speed{0.45};      ///< [m/s]
+  /// The tracker changes speed by at most this [m/s^2], as the local planners' comfort caps
+  /// do (PsoParams.comfort_max_dv), except to stop: to turn on the spot it brakes at once. Its
+  /// lateral acceleration v w stays within it too, unless the tracker itself asked for more.
+  double tight_acceleration{0.5};
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an

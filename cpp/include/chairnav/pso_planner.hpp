@@ -123,6 +123,12 @@ struct PsoParams : PlannerParamsBase {
   /// not a hard limit: when every command exceeds it (turning fast already), the least does.
   double max_lateral_acceleration{0.5};
   static constexpr double kLateralPenalty = 100.0;  ///< [1 / (m/s^2)]
+  /// Command-change penalty (0 = off): change_weight_v (v - v_last)^2 + change_weight_w
+  /// (w - w_last)^2 is added to the fitness, so that among commands of nearly equal Eq. (10)
+  /// the swarm keeps the one closest to what the chair is doing, not a new one every step.
+  /// change_weight_v in [1 / (m/s)^2], change_weight_w in [1 / (rad/s)^2].
+  double change_weight_v{0.0};
+  double change_weight_w{0.0};
 
   /// The paper's planner exactly: Eq. (4) without inertia (c1 = c2 = 1), Eq. (8) one Euler
   /// period, Eq. (10) with alpha3 / rho against every obstacle, no option beyond the paper;
@@ -141,6 +147,7 @@ struct PsoCandidate {
   double heading_term{0.0};                                 ///< alpha2 |dtheta_f|
   double clearance_term{0.0};  ///< alpha3 / rho (or its saturated form)
   double bearing_term{0.0};    ///< bearing_weight |bearing error|
+  double change_term{0.0};     ///< the command-change penalty
   double clearance{std::numeric_limits<double>::infinity()};  ///< rho at the predicted pose [m]
   bool collision{false};  ///< predicted collision (end pose or along the arc)
   Pose2 predicted;        ///< predicted pose after the horizon
@@ -203,6 +210,7 @@ class PsoPlanner : public LocalPlanner {
   Pose2 pose_;
   Vec2 waypoint_{0.0, 0.0};
   double bearing_{0.0};  // from the chair's position to the way-point [rad]
+  Command last_;         // the command the chair is executing
   bool has_bearing_{false};
   double start_clearance_{0.0};
   double margin_{0.0};

@@ -141,6 +141,10 @@ class PurePursuitPlanner : public LocalPlanner {
   using Params = PurePursuitParams;
   std::string name() const override { return kName; }
   const PlannerParamsBase& base_params() const override { return params_; }
+  /// The way-point itself: pure pursuit puts its own look-ahead point on the way to it, and a
+  /// carrot beyond a corner made it cut into the corner it regulates its speed for (stuck on
+  /// paper-fig1).
+  double preferred_lookahead() const override { return 0.0; }
 
   const PurePursuitParams& params() const { return params_; }
   const Footprint& footprint() const { return clearance_.footprint(); }

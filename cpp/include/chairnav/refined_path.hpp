@@ -50,6 +50,9 @@ struct PathReference {
   /// How far the chair is from where the path makes it stop [m]: the pivot the carrot stops at,
   /// or the goal when the path ends there; infinity otherwise.
   double stop{std::numeric_limits<double>::infinity()};
+  /// How far the pivot the carrot stops at is [m]; infinity when none lies within the
+  /// look-ahead.
+  double pivot_distance{std::numeric_limits<double>::infinity()};
 };
 
 /// A refined path and its carrot. Not thread-safe (the search reuses scratch buffers).

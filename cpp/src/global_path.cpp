@@ -232,8 +232,12 @@ bool GlobalPath::lane_is_clear(const Vec2& a, const Vec2& b) const {
   return true;
 }
 
+bool GlobalPath::in_sight(const Vec2& a, const Vec2& b) const {
+  return !dstar_ || line_of_sight(dstar_->grid(), a, b);
+}
+
 bool GlobalPath::in_view(const Vec2& a, const Vec2& b) const {
-  return !dstar_ || (line_of_sight(dstar_->grid(), a, b) && lane_is_clear(a, b));
+  return in_sight(a, b) && (!dstar_ || lane_is_clear(a, b));
 }
 
 void GlobalPath::switch_waypoints(const Pose2& pose) {

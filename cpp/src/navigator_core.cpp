@@ -210,7 +210,8 @@ struct NavigatorCore::Impl {
   // from the chair through the current way-point and the rest (the last one at most). Past the
   // current way-point it must be in view (GlobalPath::in_view): a carrot across an obstacle's
   // corner would pull the planner into it, so it moves back along the polyline, bisected, to
-  // the farthest point in view (the current way-point itself at worst).
+  // the farthest point in sight, and is the current way-point itself when that point's lane is
+  // not clear.
   Vec2 waypoint_carrot() const {
     const auto& wps = global.waypoints();
     const double L = params.waypoint_lookahead >= 0.0 ? params.waypoint_lookahead
@@ -230,14 +231,19 @@ struct NavigatorCore::Impl {
       }
       return wps.back();
     };
-    const Vec2 carrot = along(L);
-    if (global.in_view(p, carrot)) return carrot;
-    double lo = to_current, hi = L;
-    for (int k = 0; k < 5; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (global.in_view(p, along(mid)) ? lo : hi) = mid;
+    // The bisection asks the grid only (cheap); the lane, a query of the perceived obstacles,
+    // is checked once, on the point chosen.
+    double s = L;
+    if (!global.in_sight(p, along(L))) {
+      double lo = to_current, hi = L;
+      for (int k = 0; k < 5; ++k) {
+        const double mid = 0.5 * (lo + hi);
+        (global.in_sight(p, along(mid)) ? lo : hi) = mid;
+      }
+      s = lo;
     }
-    return along(lo);
+    const Vec2 carrot = along(s);
+    return global.in_view(p, carrot) ? carrot : wps[first];
   }
 
   // The D* Lite path from the cell nearest the chair on, as cell centres [m]; its cells in `ahead`.

@@ -56,6 +56,8 @@ class GlobalPath {
   /// grid and a lane of half-width inflation radius clear of the perceived obstacles (always
   /// true without planning).
   bool in_view(const Vec2& a, const Vec2& b) const;
+  /// The first half of in_view, the cheap one: a line of sight on the c-space grid.
+  bool in_sight(const Vec2& a, const Vec2& b) const;
 
   bool planning() const { return dstar_.has_value(); }
   const Cell& goal_cell() const { return goal_cell_; }

@@ -195,8 +195,11 @@ def test_killed_sweep_resumes_to_the_uninterrupted_rows(tmp_path, sig):
     args = ["bench", "paper-fig1", "paper-case1", "--planners", "potential-field,pure-pursuit",
             "--seeds", "0-11", "--workers", "2", "--batch-size", "1", "--no-progress"]
     out = tmp_path / "sweep"
+    # SIGINT's default disposition in the child, even when this runner ignores it (started in
+    # the background), so that the interrupt is the Ctrl-C it stands for.
     p = subprocess.Popen([PY, "-c", ENTRY, *args, "--out", str(out)], env=_env(),
-                         stderr=subprocess.PIPE, text=True, start_new_session=True)
+                         stderr=subprocess.PIPE, text=True, start_new_session=True,
+                         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + 30
         while time.monotonic() < deadline:

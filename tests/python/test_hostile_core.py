@@ -5,6 +5,7 @@ test_hostile_input.py."""
 
 import os
 import resource
+import signal
 import subprocess
 import sys
 import textwrap
@@ -16,6 +17,10 @@ MEMORY_CAP = 2 * 1024**3  # [bytes]
 
 def _cap_memory():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
+    # Ctrl-C as a terminal sends it, whatever the test runner inherited: a runner started in the
+    # background (nohup, `&`) ignores SIGINT, and a child that inherits that never raises
+    # KeyboardInterrupt.
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def run_isolated(code, timeout=20.0):

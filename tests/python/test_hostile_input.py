@@ -66,6 +66,9 @@ def _env(**extra):
 def _limits():
     resource.setrlimit(resource.RLIMIT_AS, (MEMORY_CAP, MEMORY_CAP))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))  # a crash leaves no core file behind
+    # SIGINT as a terminal delivers it, even when the test runner itself ignores it (started
+    # in the background, its children would inherit the ignore and never see Ctrl-C).
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
 
 
 def child(code, timeout=60, cwd=None):

@@ -18,15 +18,16 @@ last being the final state, whose command repeats the last one as in the Run):
 
 Time: simulated time t [s] becomes the header stamp and the bag timestamp
 ``EPOCH_NS + round(t * 1e9)`` [ns], so t = 0 is 1 s after the Unix epoch (a stamp of 0 means
-"the latest transform" to tf2, hence not 0 itself). The simulated clock reads whole nanoseconds,
-so the stamp read back, ``(ns - EPOCH_NS) * 1e-9``, is the run's t bit for bit. The epoch is also written to the bag's
-``custom_data`` (``chairnav.epoch_ns``), and the readers subtract it again.
+"the latest transform" to tf2, hence not 0 itself). The simulated clock reads whole
+nanoseconds, so the stamp read back, ``(ns - EPOCH_NS) * 1e-9``, is the run's t bit for bit.
+The epoch is also written to the bag's ``custom_data`` (``chairnav.epoch_ns``), and the readers
+subtract it again.
 
 Float64 fields (positions, velocities) round-trip exactly through CDR; the yaw goes through a
 quaternion chosen so that ``2 * atan2(z, w)`` gives the yaw back bit for bit (:func:`_quaternion`).
 LaserScan fields are float32 in ROS, and the simulated sensor measures in float32 as a lidar
-driver does (``RangeSensor.laser_scan``): its angles and ranges reach the bag, and come back, exactly.
-So a replay hands the stack the very poses, stamps and scans of the live run.
+driver does (``RangeSensor.laser_scan``): its angles and ranges reach the bag, and come back,
+exactly. So a replay hands the stack the very poses, stamps and scans of the live run.
 
 The readers (:func:`read_scans`, :func:`read_odometry`, :func:`read_cmd_vel`, :func:`read_plans`,
 :func:`read_map`, :func:`bag_info`) check the bag before they return: a missing directory or

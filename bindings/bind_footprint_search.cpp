@@ -34,6 +34,11 @@ struct FieldList<FootprintSearchParams> {
              "extra cost per metre, at most, of driving close to obstacles [-]"),
         desc("clearance_ref", &P::clearance_ref,
              "driving closer than this beyond the half width costs extra [m]"),
+        desc("soft_margin", &P::soft_margin,
+             "motions ending with the footprint grown by this touching cost extra [m]"),
+        desc("soft_cost", &P::soft_cost, "that extra cost per metre of the motion [-]"),
+        desc("collision_subdivision", &P::collision_subdivision,
+             "the grid is this many times finer per axis than the search lattice"),
         desc("goal_tolerance", &P::goal_tolerance, "axle distance to the goal that counts [m]"),
         desc("window", &P::window, "side of the square search box about start and goal [m]"),
         desc("sweep_margin", &P::sweep_margin,
@@ -148,7 +153,9 @@ params : FootprintSearchParams
             s.run([&](FootprintSearch& f) { f.set_grid(grid); });
           },
           py::arg("obstacles"),
-          "The raw occupancy grid (not inflated): builds the distance transform and row counts.")
+          "The raw occupancy grid (not inflated): builds the distance transform and row counts. "
+          "With params.collision_subdivision n > 1 it is the collision raster, n times finer per "
+          "axis than the search lattice (``grid``); its shape must be a multiple of n.")
       .def(
           "update_cells",
           [](LockedSearch& s, const py::object& cells) {
@@ -156,7 +163,8 @@ params : FootprintSearchParams
             s.run([&](FootprintSearch& f) { f.update_cells(cs); });
           },
           py::arg("cells"),
-          "Newly blocked cells, (N, 2) array or sequence of (row, col): updates every cache. "
+          "Newly blocked cells of the collision raster, (N, 2) array or sequence of (row, col): "
+          "updates every cache. "
           "Out of the grid raises ValueError (and nothing changes).")
       .def(
           "collides",
@@ -217,7 +225,15 @@ FootprintPath
           [](LockedSearch& s) {
             return s.run([](FootprintSearch& f) { return OccupancyGrid(f.grid()); });
           },
-          "A copy of the grid with every update applied (ValueError before set_grid).")
+          "A copy of the search lattice (the grid given, coarsened collision_subdivision times) "
+          "with every update applied (ValueError before set_grid).")
+      .def_property_readonly(
+          "collision_grid",
+          [](LockedSearch& s) {
+            return s.run([](FootprintSearch& f) { return OccupancyGrid(f.collision_grid()); });
+          },
+          "A copy of the raster collisions are checked on, with every update applied: the grid "
+          "given to set_grid (ValueError before it).")
       .def("__repr__", [](LockedSearch& s) {
         return s.run([](FootprintSearch& f) {
           std::string r = "FootprintSearch(headings=" + std::to_string(f.params().headings);

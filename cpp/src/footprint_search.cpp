@@ -99,6 +99,8 @@ void FootprintSearchParams::validate() const {
   require_non_negative(pivot_cost, "pivot_cost");
   require_non_negative(clearance_cost, "clearance_cost");
   require_positive(clearance_ref, "clearance_ref");
+  require_non_negative(soft_margin, "soft_margin");
+  require_non_negative(soft_cost, "soft_cost");
   require_non_negative(goal_tolerance, "goal_tolerance");
   require_positive(window, "window");
   require_positive(sweep_margin, "sweep_margin");
@@ -108,6 +110,7 @@ void FootprintSearchParams::validate() const {
                           format_number(heuristic_weight));
   }
   require_int_range(shot_interval, 0, std::numeric_limits<int>::max(), "shot_interval");
+  require_int_range(collision_subdivision, 1, 16, "collision_subdivision");
 }
 
 FootprintSearch::FootprintSearch(const Footprint& footprint, const FootprintSearchParams& params)
@@ -127,6 +130,11 @@ FootprintSearch::FootprintSearch(const Footprint& footprint, const FootprintSear
 
 const OccupancyGrid& FootprintSearch::grid() const {
   if (!has_grid_) throw InvalidArgument("FootprintSearch has no grid: call set_grid() first");
+  return lattice_;
+}
+
+const OccupancyGrid& FootprintSearch::collision_grid() const {
+  grid();
   return grid_;
 }
 
@@ -254,20 +262,16 @@ bool FootprintSearch::collides(const Pose2& pose, double margin) const {
   return hits(pose.x, pose.y, std::cos(pose.theta), std::sin(pose.theta), margin);
 }
 
-bool FootprintSearch::fits_heading_at(int row, int col, int k) const {
-  for (const Span& sp : masks_[k]) {
-    const int rr = row + sp.drow;
-    const int c0 = col + sp.dcol0;
-    const int c1 = col + sp.dcol1;
-    if (rr < 0 || rr >= grid_.rows() || c0 < 0 || c1 >= grid_.cols()) return false;
-    if (blocked_in_row(rr, c0, c1)) return false;
-  }
-  return true;
-}
-
 bool FootprintSearch::fits_uncached(int row, int col) const {
-  const double e = edt_[static_cast<std::size_t>(row + 1) * (grid_.cols() + 2) + col + 1];
-  if (e - res_ / kSqrt2 > footprint_.bounding_radius() + kEps) return true;
+  // The distance field about the lattice cell's centre p: e from the centre of the collision
+  // cell holding p (d0 from p) to the nearest blocked centre, and a blocked square reaches
+  // res/sqrt(2) beyond its centre.
+  const Vec2 p = lattice_.cell_center({row, col});
+  const double e = edt_at(p.x(), p.y());
+  if (e < 0.0) return false;
+  const Vec2 pc = grid_.cell_center(grid_.world_to_cell(p));
+  const double d0 = (p - pc).norm();
+  if (e - d0 - res_ / kSqrt2 > footprint_.bounding_radius() + kEps) return true;
   double inner;  // the disc about the axle inside the footprint at every heading
   if (footprint_.shape() == Footprint::Shape::Circle) {
     inner = footprint_.radius();
@@ -275,15 +279,14 @@ bool FootprintSearch::fits_uncached(int row, int col) const {
     inner = std::min(0.5 * footprint_.length() - std::abs(footprint_.offset()),
                      0.5 * footprint_.width());
   }
-  if (inner > 0.0 && e < inner - kEps) return false;
+  if (inner > 0.0 && e + d0 < inner - kEps) return false;
   const int n = params_.headings;
-  const Vec2 p = grid_.cell_center({row, col});
   for (int i = 0; i < n; ++i) {
     const int k = (fit_hint_ + i) % n;
-    // The distance-field shortcuts first; the exact per-heading cell mask when they cannot tell.
+    // The distance-field shortcuts first; the exact row-by-row check when they cannot tell.
     const int q = quick_check(p.x(), p.y(), cos_[k], sin_[k], 0.0);
     if (q == 1) continue;
-    if (q == 0 || fits_heading_at(row, col, k)) {
+    if (q == 0 || !hits_rows(p.x(), p.y(), cos_[k], sin_[k], 0.0)) {
       fit_hint_ = k;
       return true;
     }
@@ -297,7 +300,7 @@ bool FootprintSearch::fits_some_heading(const Cell& c) const {
 }
 
 bool FootprintSearch::fits_cell(int row, int col) const {
-  std::uint8_t& f = fits_[static_cast<std::size_t>(row) * grid_.cols() + col];
+  std::uint8_t& f = fits_[static_cast<std::size_t>(row) * lattice_.cols() + col];
   if (f == 0) f = fits_uncached(row, col) ? 1 : 2;
   return f == 1;
 }
@@ -338,47 +341,6 @@ void FootprintSearch::compute_distance_field() {
     for (int c = 0; c < pc; ++c) {
       edt_[static_cast<std::size_t>(r) * pc + c] =
           static_cast<float>(std::min(std::sqrt(out[c]) * res_, cap_));
-    }
-  }
-}
-
-void FootprintSearch::build_masks() {
-  masks_.assign(params_.headings, {});
-  for (int k = 0; k < params_.headings; ++k) {
-    if (footprint_.shape() == Footprint::Shape::Circle) {
-      const double rad = footprint_.radius();
-      const int n = static_cast<int>(std::ceil(rad / res_)) + 1;
-      for (int dr = -n; dr <= n; ++dr) {
-        const double y0 = (dr - 0.5) * res_ - kEps, y1 = (dr + 0.5) * res_ + kEps;
-        const double dy = (y0 <= 0.0 && y1 >= 0.0) ? 0.0 : std::min(std::abs(y0), std::abs(y1));
-        if (dy > rad) continue;
-        const double half = std::sqrt(rad * rad - dy * dy);
-        masks_[k].push_back({dr, static_cast<int>(std::floor((-half - kEps) / res_ + 0.5)),
-                             static_cast<int>(std::floor((half + kEps) / res_ + 0.5))});
-      }
-      continue;
-    }
-    const double hl = 0.5 * footprint_.length(), hw = 0.5 * footprint_.width();
-    const double off = footprint_.offset();
-    const double bx[4] = {off - hl, off + hl, off + hl, off - hl};
-    const double by[4] = {-hw, -hw, hw, hw};
-    double px[4], py[4];
-    for (int i = 0; i < 4; ++i) {
-      px[i] = cos_[k] * bx[i] - sin_[k] * by[i];
-      py[i] = sin_[k] * bx[i] + cos_[k] * by[i];
-    }
-    const double ymin = std::min({py[0], py[1], py[2], py[3]});
-    const double ymax = std::max({py[0], py[1], py[2], py[3]});
-    // Cell drow spans [(drow - 1/2) res, (drow + 1/2) res] about the axle's cell centre.
-    const int r0 = static_cast<int>(std::floor((ymin - kEps) / res_ + 0.5));
-    const int r1 = static_cast<int>(std::floor((ymax + kEps) / res_ + 0.5));
-    for (int dr = r0; dr <= r1; ++dr) {
-      double xlo, xhi;
-      if (!strip_extent(px, py, 4, (dr - 0.5) * res_ - kEps, (dr + 0.5) * res_ + kEps, xlo, xhi)) {
-        continue;
-      }
-      masks_[k].push_back({dr, static_cast<int>(std::floor((xlo - kEps) / res_ + 0.5)),
-                           static_cast<int>(std::floor((xhi + kEps) / res_ + 0.5))});
     }
   }
 }
@@ -440,7 +402,7 @@ FootprintSearch::Primitive FootprintSearch::make_primitive(int dk, double length
 }
 
 void FootprintSearch::build_primitives() {
-  step_ = params_.step > 0.0 ? params_.step : kSqrt2 * res_;
+  step_ = params_.step > 0.0 ? params_.step : kSqrt2 * lres_;
   primitives_.clear();
   primitives_.push_back(make_primitive(0, step_, step_));
   for (int n = 1; n <= params_.max_arc_bins; ++n) {
@@ -458,8 +420,24 @@ void FootprintSearch::build_primitives() {
 }
 
 void FootprintSearch::set_grid(const OccupancyGrid& obstacles) {
+  const int n = params_.collision_subdivision;
+  if (obstacles.rows() % n != 0 || obstacles.cols() % n != 0) {
+    throw InvalidArgument(
+        "obstacles: a " + std::to_string(obstacles.rows()) + " x " +
+        std::to_string(obstacles.cols()) +
+        " grid does not split into whole lattice cells of collision_subdivision " +
+        std::to_string(n) + " x " + std::to_string(n) + " cells");
+  }
   grid_ = obstacles;
   res_ = grid_.resolution();
+  sub_ = n;
+  lres_ = res_ * n;
+  lattice_ = OccupancyGrid(grid_.rows() / n, grid_.cols() / n, lres_, grid_.origin());
+  for (int r = 0; r < grid_.rows(); ++r) {
+    for (int c = 0; c < grid_.cols(); ++c) {
+      if (grid_.blocked_unchecked(r, c)) lattice_.set_blocked({r / n, c / n}, true);
+    }
+  }
   // Distances beyond every shortcut threshold are never needed exactly.
   const double m = params_.sweep_margin;
   double outer = footprint_.shape() == Footprint::Shape::Circle
@@ -471,8 +449,7 @@ void FootprintSearch::set_grid(const OccupancyGrid& obstacles) {
   row_counts_.assign(static_cast<std::size_t>(grid_.rows()) * (grid_.cols() + 1), 0);
   for (int r = 0; r < grid_.rows(); ++r) compute_row_counts(r);
   compute_distance_field();
-  fits_.assign(grid_.size(), 0);
-  build_masks();
+  fits_.assign(lattice_.size(), 0);
   build_primitives();
   has_grid_ = true;
 }
@@ -482,11 +459,12 @@ void FootprintSearch::update_cells(const std::vector<Cell>& cells) {
   for (const Cell& c : cells) grid_.check_in_bounds(c, "cell");
   const int pc = grid_.cols() + 2;
   const int reach = static_cast<int>(std::ceil(cap_ / res_));
-  const int fit_reach = static_cast<int>(std::ceil(footprint_.bounding_radius() / res_)) + 2;
+  const int fit_reach = static_cast<int>(std::ceil(footprint_.bounding_radius() / lres_)) + 2;
   std::vector<int> dirty_rows;
   for (const Cell& c : cells) {
     if (grid_.blocked_unchecked(c.row, c.col)) continue;
     grid_.set_blocked(c, true);
+    lattice_.set_blocked({c.row / sub_, c.col / sub_}, true);
     dirty_rows.push_back(c.row);
     // Distances only shrink; within the cap the new cell is the only candidate to check.
     for (int dr = -reach; dr <= reach; ++dr) {
@@ -501,12 +479,12 @@ void FootprintSearch::update_cells(const std::vector<Cell>& cells) {
       }
     }
     for (int dr = -fit_reach; dr <= fit_reach; ++dr) {
-      const int r = c.row + dr;
-      if (r < 0 || r >= grid_.rows()) continue;
+      const int r = c.row / sub_ + dr;
+      if (r < 0 || r >= lattice_.rows()) continue;
       for (int dc = -fit_reach; dc <= fit_reach; ++dc) {
-        const int cc = c.col + dc;
-        if (cc < 0 || cc >= grid_.cols()) continue;
-        fits_[static_cast<std::size_t>(r) * grid_.cols() + cc] = 0;
+        const int cc = c.col / sub_ + dc;
+        if (cc < 0 || cc >= lattice_.cols()) continue;
+        fits_[static_cast<std::size_t>(r) * lattice_.cols() + cc] = 0;
       }
     }
   }
@@ -570,9 +548,9 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   start.validate("start");
   require_finite(goal.x(), "goal x");
   require_finite(goal.y(), "goal y");
-  if (heuristic != nullptr && heuristic->size() != grid_.size()) {
+  if (heuristic != nullptr && heuristic->size() != lattice_.size()) {
     throw InvalidArgument("heuristic has " + std::to_string(heuristic->size()) +
-                          " values, the grid " + std::to_string(grid_.size()) + " cells");
+                          " values, the grid " + std::to_string(lattice_.size()) + " cells");
   }
   FootprintPath out;
   auto finish = [&](const char* reason) {
@@ -587,24 +565,25 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   if (collides(start)) return finish("start pose collides");
 
   const int n = params_.headings;
-  const int rows = grid_.rows(), cols = grid_.cols();
+  const int rows = lattice_.rows(), cols = lattice_.cols();
   const double tol = params_.goal_tolerance;
-  const double ox = grid_.origin().x(), oy = grid_.origin().y();
+  const double ox = lattice_.origin().x(), oy = lattice_.origin().y();
+  const double res = lres_;  // the lattice's cells from here on
 
   // The search window [m] -> cells.
   const double rho = footprint_.bounding_radius();
   const double midx = 0.5 * (start.x + goal.x()), midy = 0.5 * (start.y + goal.y());
   const double half_x = 0.5 * std::max(params_.window, std::abs(goal.x() - start.x) + 2 * rho);
   const double half_y = 0.5 * std::max(params_.window, std::abs(goal.y() - start.y) + 2 * rho);
-  const int wc0 = std::max(0, static_cast<int>(std::floor((midx - half_x - ox) / res_)));
-  const int wc1 = std::min(cols - 1, static_cast<int>(std::floor((midx + half_x - ox) / res_)));
-  const int wr0 = std::max(0, static_cast<int>(std::floor((midy - half_y - oy) / res_)));
-  const int wr1 = std::min(rows - 1, static_cast<int>(std::floor((midy + half_y - oy) / res_)));
+  const int wc0 = std::max(0, static_cast<int>(std::floor((midx - half_x - ox) / res)));
+  const int wc1 = std::min(cols - 1, static_cast<int>(std::floor((midx + half_x - ox) / res)));
+  const int wr0 = std::max(0, static_cast<int>(std::floor((midy - half_y - oy) / res)));
+  const int wr1 = std::min(rows - 1, static_cast<int>(std::floor((midy + half_y - oy) / res)));
   const int wcols = wc1 - wc0 + 1, wrows = wr1 - wr0 + 1;
   const std::size_t wcells = static_cast<std::size_t>(wrows) * wcols;
   auto window_cell = [&](double x, double y) -> long long {
-    const int c = static_cast<int>(std::floor((x - ox) / res_));
-    const int r = static_cast<int>(std::floor((y - oy) / res_));
+    const int c = static_cast<int>(std::floor((x - ox) / res));
+    const int r = static_cast<int>(std::floor((y - oy) / res));
     if (c < wc0 || c > wc1 || r < wr0 || r > wr1) return -1;
     return static_cast<long long>(r - wr0) * wcols + (c - wc0);
   };
@@ -616,13 +595,13 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   std::fill(h2d_.begin(), h2d_.begin() + wcells, kInf);
   dijkstra_heap_.clear();
   {
-    const int gc0 = std::max(wc0, static_cast<int>(std::floor((goal.x() - tol - ox) / res_)));
-    const int gc1 = std::min(wc1, static_cast<int>(std::floor((goal.x() + tol - ox) / res_)));
-    const int gr0 = std::max(wr0, static_cast<int>(std::floor((goal.y() - tol - oy) / res_)));
-    const int gr1 = std::min(wr1, static_cast<int>(std::floor((goal.y() + tol - oy) / res_)));
+    const int gc0 = std::max(wc0, static_cast<int>(std::floor((goal.x() - tol - ox) / res)));
+    const int gc1 = std::min(wc1, static_cast<int>(std::floor((goal.x() + tol - ox) / res)));
+    const int gr0 = std::max(wr0, static_cast<int>(std::floor((goal.y() - tol - oy) / res)));
+    const int gr1 = std::min(wr1, static_cast<int>(std::floor((goal.y() + tol - oy) / res)));
     for (int r = gr0; r <= gr1; ++r) {
       for (int c = gc0; c <= gc1; ++c) {
-        const Vec2 cc = grid_.cell_center({r, c});
+        const Vec2 cc = lattice_.cell_center({r, c});
         if (std::hypot(cc.x() - goal.x(), cc.y() - goal.y()) > tol) continue;
         if (!fits_cell(r, c)) continue;
         const std::int32_t i = (r - wr0) * wcols + (c - wc0);
@@ -636,7 +615,7 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   if (heuristic == nullptr) {
     // 2-D Dijkstra from the goal region over fitting cells, 8-connected [m].
     std::make_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());  // max-heap of -cost
-    const float straight = static_cast<float>(res_), diag = static_cast<float>(kSqrt2 * res_);
+    const float straight = static_cast<float>(res), diag = static_cast<float>(kSqrt2 * res);
     while (!dijkstra_heap_.empty()) {
       std::pop_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());
       const auto [negd, i] = dijkstra_heap_.back();
@@ -778,7 +757,11 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
         if (old.closed || g >= old.g) continue;
       }
       if (!sweep_free(cur.x, cur.y, cur.bin, p)) continue;
-      push(nx, ny, nk, g, top.node);
+      const double soft =
+          (params_.soft_cost > 0.0 && p.length > 0.0 && hits(nx, ny, e.c, e.s, params_.soft_margin))
+              ? params_.soft_cost * p.length
+              : 0.0;
+      push(nx, ny, nk, g + soft, top.node);
     }
   }
   if (goal_node < 0) return finish("exhausted: no way through");

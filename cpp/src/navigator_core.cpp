@@ -39,6 +39,7 @@ RefinementParams refinement_params(const NavigatorParams& np) {
   r.horizon = np.refine_horizon;
   r.lookahead = np.lookahead;
   r.max_resolution = np.fine_grid_resolution;
+  r.collision_subdivision = np.refine_subdivision;
   r.goal_tolerance = np.goal_tolerance;
   return r;
 }
@@ -146,10 +147,14 @@ struct NavigatorCore::Impl {
         planner(std::move(lp)),
         map(known, bounds, resolution, inflation_radius_for(np, fp), np.use_global_planner,
             CostLayer{resolution <= np.fine_grid_resolution ? np.cost_weight : 0.0,
-                      np.cost_scaling_factor, np.cost_radius}),
+                      np.cost_scaling_factor, np.cost_radius},
+            // The sensed boxes on the footprint search's raster, where it runs.
+            refinement_params(np).enabled && resolution <= np.fine_grid_resolution
+                ? np.refine_subdivision
+                : 1),
         global(map, g, {np.waypoint_radius, np.switch_on_line_of_sight, np.line_of_sight},
                np.use_global_planner),
-        refined(fp, map.prior(), refinement_params(np)),
+        refined(fp, map.prior(), known, refinement_params(np)),
         recovery(np.recovery_params(), fp, np.dt),
         smoother(np.smoother),
         pose(start) {
@@ -317,13 +322,16 @@ struct NavigatorCore::Impl {
   double sense(const Scan& scan) {
     const auto t0 = Clock::now();
     const std::vector<Cell> sensed = map.add_scan(scan, footprint, pose);
-    if (sensed.empty() || !global.planning() || status != NavStatus::Running) {
-      return seconds_since(t0);
+    if (!global.planning() || status != NavStatus::Running) return seconds_since(t0);
+    // Every hit, also in map cells sensed before: the search's raster is finer than the map's.
+    const bool refined_blocked = refined.add_hits(scan);
+    if (sensed.empty() && !refined_blocked) return seconds_since(t0);
+    bool affected = false;
+    if (!sensed.empty()) {
+      raised.clear();
+      const std::vector<Cell> fresh = map.inflate_sensed(sensed, global.goal_cell(), &raised);
+      affected = global.learn(fresh, raised, pose);
     }
-    raised.clear();
-    const std::vector<Cell> fresh = map.inflate_sensed(sensed, global.goal_cell(), &raised);
-    const bool affected = global.learn(fresh, raised, pose);
-    const bool refined_blocked = refined.add_obstacles(sensed);
     if (affected) replan();
     if (affected || refined_blocked) refine();
     return seconds_since(t0);
@@ -368,6 +376,7 @@ struct NavigatorCore::Impl {
       }
     }
     if (first || last_recovery == RecoveryKind::None) recovery.observe(remaining(), t);
+    recovery.moved_to(pose.position());
     const bool was_first = first;
     first = false;
     // 2. Has the run ended? (At the goal counts even when this scan's re-plan found no path.)
@@ -378,6 +387,11 @@ struct NavigatorCore::Impl {
       status = NavStatus::Stuck;
       reason = "no progress for " + format_number(recovery.stalled(t)) + " s at " + where() + ", " +
                to_goal() + (params.recovery ? ", after " + recovery.summary() : "");
+    } else if (status == NavStatus::Running && recovery.looping()) {
+      status = NavStatus::Stuck;
+      reason = "no way past " + point_str(recovery.loop_spot()) +
+               ": the recoveries came back there, now at " + where() + ", " + to_goal() +
+               ", after " + recovery.summary();
     }
     out.status = status;
     if (status != NavStatus::Running) {
@@ -387,7 +401,7 @@ struct NavigatorCore::Impl {
     // 3. Stalled? The next recovery of the cycle (a re-plan happens at once).
     RecoveryKind kind = RecoveryKind::None;
     if (recovery.due(t)) {
-      kind = recovery.start(t);
+      kind = recovery.start(t, pose.position());
       if (kind == RecoveryKind::Replan) {
         if (global.planning()) {
           const auto t1 = Clock::now();

@@ -44,13 +44,21 @@ void CostLayer::validate(const char* prefix) const {
 }
 
 PerceivedMap::PerceivedMap(const World& world, const Aabb2& bounds, double resolution,
-                           double radius, bool plan, const CostLayer& costs)
+                           double radius, bool plan, const CostLayer& costs, int subdivision)
     : raw_(OccupancyGrid::from_world(world, bounds, resolution, /*known_only=*/true)),
       cspace_(raw_),
       perceived_(world.filtered(ObstacleFilter::KnownOnly)),
       radius_(radius),
-      layer_(costs) {
+      layer_(costs),
+      subdivision_(subdivision) {
   layer_.validate();
+  if (subdivision_ < 1 || subdivision_ > 16) {
+    throw InvalidArgument("subdivision must be in [1, 16], got " + std::to_string(subdivision_));
+  }
+  if (subdivision_ > 1) {
+    fine_ = OccupancyGrid(raw_.rows() * subdivision_, raw_.cols() * subdivision_,
+                          resolution / subdivision_, raw_.origin());
+  }
   sensed_.assign(raw_.size(), 0);
   if (plan) build_cspace(world);
   if (plan && layer_.weight > 0.0 && layer_.radius > 0.0) build_costs();
@@ -125,10 +133,8 @@ void PerceivedMap::build_cspace(const World& world) {
   });
 }
 
-void PerceivedMap::add_sensed_box(const Cell& c, const Vec2& hit, const Footprint& footprint,
-                                  const Pose2& pose) {
-  const double res = raw_.resolution();
-  const Vec2 centre = raw_.cell_center(c);
+void PerceivedMap::add_sensed_box(const Vec2& centre, double res, const Vec2& hit,
+                                  const Footprint& footprint, const Pose2& pose) {
   // Sensed boxes are on the perceived map, hence `known`: a planner filtering for known
   // obstacles must still see them. Each box is tried alone first (a World cannot drop one).
   World probe;
@@ -151,11 +157,21 @@ std::vector<Cell> PerceivedMap::add_scan(const Scan& scan, const Footprint& foot
     const Cell c = hit_cell(scan, k, raw_);
     if (!raw_.in_bounds(c)) continue;
     const int idx = raw_.index(c);
-    if (raw_.cells()[idx] || sensed_[idx]) continue;
-    sensed_[idx] = 1;
-    sensed_list_.push_back(c);
-    fresh.push_back(c);
-    add_sensed_box(c, scan.points[k], footprint, pose);
+    if (raw_.cells()[idx]) continue;
+    if (!sensed_[idx]) {
+      sensed_[idx] = 1;
+      sensed_list_.push_back(c);
+      fresh.push_back(c);
+      if (subdivision_ == 1)
+        add_sensed_box(raw_.cell_center(c), raw_.resolution(), scan.points[k], footprint, pose);
+    }
+    if (subdivision_ > 1) {
+      // A hit in a map cell sensed before may still fall in a new finer cell.
+      const Cell f = hit_cell(scan, k, fine_);
+      if (!fine_.in_bounds(f) || fine_.blocked_unchecked(f.row, f.col)) continue;
+      fine_.set_blocked(f, true);
+      add_sensed_box(fine_.cell_center(f), fine_.resolution(), scan.points[k], footprint, pose);
+    }
   }
   return fresh;
 }

@@ -82,6 +82,27 @@ RecoveryKind Recovery::start(double t) {
   return kind;
 }
 
+RecoveryKind Recovery::start(double t, const Vec2& at) {
+  const RecoveryKind kind = start(t);
+  if (kind == RecoveryKind::Replan) {
+    if (have_spot_ && (at - spot_).norm() <= kLoopRadius) {
+      ++loops_;
+    } else {
+      have_spot_ = true;
+      spot_ = at;
+      loops_ = 0;
+    }
+  }
+  return kind;
+}
+
+void Recovery::moved_to(const Vec2& at) {
+  if (have_spot_ && (at - spot_).norm() > kLoopLeave) {
+    have_spot_ = false;
+    loops_ = 0;
+  }
+}
+
 void Recovery::end(double t) {
   if (active_ == RecoveryKind::Reverse && backed_ > 0.0) ++reversals_;
   active_ = RecoveryKind::None;

@@ -22,26 +22,93 @@ void RefinementParams::validate() const {
   require_non_negative(pivot_threshold, "pivot_threshold");
   require_non_negative(pivot_reach, "pivot_reach");
   require_non_negative(pivot_done, "pivot_done");
+  if (collision_subdivision < 1 || collision_subdivision > 16) {
+    throw InvalidArgument("refine_subdivision must be in [1, 16], got " +
+                          std::to_string(collision_subdivision));
+  }
 }
 
-RefinedPath::RefinedPath(const Footprint& footprint, const OccupancyGrid& prior,
+namespace {
+
+// `prior` with every cell split into n x n subcells of its state.
+OccupancyGrid split_cells(const OccupancyGrid& prior, int n) {
+  OccupancyGrid fine(prior.rows() * n, prior.cols() * n, prior.resolution() / n, prior.origin());
+  for (int r = 0; r < fine.rows(); ++r) {
+    for (int c = 0; c < fine.cols(); ++c) {
+      if (prior.blocked_unchecked(r / n, c / n)) fine.set_blocked({r, c}, true);
+    }
+  }
+  return fine;
+}
+
+// `known` rasterised over exactly `prior`'s cells, each split into n x n.
+OccupancyGrid finer_raster(const World& known, const OccupancyGrid& prior, int n) {
+  const double res = prior.resolution() / n;
+  // Bounds half a subcell short of the prior's far edges, so that rounding up to whole cells
+  // gives exactly n times the prior's rows and columns.
+  const Vec2 lo = prior.origin();
+  const Vec2 hi = lo + Vec2((prior.cols() * n - 0.5) * res, (prior.rows() * n - 0.5) * res);
+  OccupancyGrid fine = OccupancyGrid::from_world(known, Aabb2{lo, hi}, res, /*known_only=*/true);
+  if (fine.rows() != prior.rows() * n || fine.cols() != prior.cols() * n) {
+    return split_cells(prior, n);  // cannot happen with the bounds above; never a wrong shape
+  }
+  return fine;
+}
+
+}  // namespace
+
+RefinedPath::RefinedPath(const Footprint& footprint, const OccupancyGrid& prior, const World* known,
                          const RefinementParams& p)
     : params_(p), search_(footprint, search_params(p)) {
   params_.validate();
   active_ = params_.enabled && prior.resolution() <= params_.max_resolution;
-  if (active_) search_.set_grid(prior);
+  if (!active_) return;
+  const int n = params_.collision_subdivision;
+  if (n == 1) {
+    search_.set_grid(prior);
+  } else {
+    search_.set_grid(known != nullptr ? finer_raster(*known, prior, n) : split_cells(prior, n));
+  }
 }
 
 FootprintSearchParams RefinedPath::search_params(const RefinementParams& p) {
   FootprintSearchParams s;
-  // End where the navigator counts the run as arrived, with room for the tracking error.
-  s.goal_tolerance = std::min(s.goal_tolerance, 0.8 * p.goal_tolerance);
+  // End where the navigator counts the run as arrived, with room for the tracking error. All
+  // of that room: a goal in a pocket a chair's nose away from a wall is reached only with the
+  // axle well off it (0.3 m, the search's own default, left such goals unreached).
+  s.goal_tolerance = 0.8 * p.goal_tolerance;
+  s.collision_subdivision = p.collision_subdivision;
   return s;
 }
 
 bool RefinedPath::add_obstacles(const std::vector<Cell>& cells) {
   if (!active_ || cells.empty()) return false;
-  search_.update_cells(cells);
+  const int n = params_.collision_subdivision;
+  hit_scratch_.clear();
+  for (const Cell& c : cells) {
+    search_.grid().check_in_bounds(c, "cell");
+    for (int dr = 0; dr < n; ++dr) {
+      for (int dc = 0; dc < n; ++dc) hit_scratch_.push_back({c.row * n + dr, c.col * n + dc});
+    }
+  }
+  search_.update_cells(hit_scratch_);
+  return blocks_ahead();
+}
+
+bool RefinedPath::add_hits(const Scan& scan) {
+  if (!active_) return false;
+  const OccupancyGrid& fine = search_.collision_grid();
+  hit_scratch_.clear();
+  for (std::size_t k = 0; k < scan.points.size(); ++k) {
+    const Cell c = hit_cell(scan, k, fine);
+    if (fine.in_bounds(c) && !fine.blocked_unchecked(c.row, c.col)) hit_scratch_.push_back(c);
+  }
+  if (hit_scratch_.empty()) return false;
+  search_.update_cells(hit_scratch_);
+  return blocks_ahead();
+}
+
+bool RefinedPath::blocks_ahead() {
   if (!valid_) return false;
   // Only the path still ahead matters; a pose is checked once per new batch of cells.
   for (std::size_t k = near_; k < last_.poses.size(); ++k) {

@@ -2632,7 +2632,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2821,6 +2821,14 @@ class NavigatorParams:
         """
     @refine_path.setter
     def refine_path(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def refine_subdivision(self) -> int:
+        """
+        the footprint search's collision raster is this many times finer per axis
+        """
+    @refine_subdivision.setter
+    def refine_subdivision(self, arg1: typing.Any) -> None:
         ...
     @property
     def reverse_distance(self) -> float:
@@ -3263,7 +3271,7 @@ class FootprintSearchParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, clearance_cost, clearance_ref, goal_tolerance, window, sweep_margin, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, clearance_cost, clearance_ref, soft_margin, soft_cost, collision_subdivision, goal_tolerance, window, sweep_margin, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -3292,6 +3300,14 @@ class FootprintSearchParams:
         """
     @clearance_ref.setter
     def clearance_ref(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def collision_subdivision(self) -> int:
+        """
+        the grid is this many times finer per axis than the search lattice
+        """
+    @collision_subdivision.setter
+    def collision_subdivision(self, arg1: typing.Any) -> None:
         ...
     @property
     def goal_tolerance(self) -> float:
@@ -3356,6 +3372,22 @@ class FootprintSearchParams:
         """
     @shot_interval.setter
     def shot_interval(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def soft_cost(self) -> float:
+        """
+        that extra cost per metre of the motion [-]
+        """
+    @soft_cost.setter
+    def soft_cost(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def soft_margin(self) -> float:
+        """
+        motions ending with the footprint grown by this touching cost extra [m]
+        """
+    @soft_margin.setter
+    def soft_margin(self, arg1: typing.Any) -> None:
         ...
     @property
     def step(self) -> float:
@@ -3481,11 +3513,16 @@ class FootprintSearch:
         """
     def set_grid(self, obstacles: OccupancyGrid) -> None:
         """
-        The raw occupancy grid (not inflated): builds the distance transform and row counts.
+        The raw occupancy grid (not inflated): builds the distance transform and row counts. With params.collision_subdivision n > 1 it is the collision raster, n times finer per axis than the search lattice (``grid``); its shape must be a multiple of n.
         """
     def update_cells(self, cells: typing.Any) -> None:
         """
-        Newly blocked cells, (N, 2) array or sequence of (row, col): updates every cache. Out of the grid raises ValueError (and nothing changes).
+        Newly blocked cells of the collision raster, (N, 2) array or sequence of (row, col): updates every cache. Out of the grid raises ValueError (and nothing changes).
+        """
+    @property
+    def collision_grid(self) -> OccupancyGrid:
+        """
+        A copy of the raster collisions are checked on, with every update applied: the grid given to set_grid (ValueError before it).
         """
     @property
     def footprint(self) -> Footprint:
@@ -3495,7 +3532,7 @@ class FootprintSearch:
     @property
     def grid(self) -> OccupancyGrid:
         """
-        A copy of the grid with every update applied (ValueError before set_grid).
+        A copy of the search lattice (the grid given, coarsened collision_subdivision times) with every update applied (ValueError before set_grid).
         """
     @property
     def params(self) -> FootprintSearchParams:

@@ -12,6 +12,7 @@
 
 #include "chairnav/errors.hpp"
 #include "chairnav/footprint_search.hpp"
+#include "chairnav/world.hpp"
 #include "test_support.hpp"
 
 namespace chairnav {
@@ -414,6 +415,64 @@ TEST(FootprintSearch, NarrowGapHasNoWayThrough) {
   expect_path_free(search.footprint(), wide, through);
 }
 
+// A 6 x 3 m room (walls 0.1 m thick) with a wall across x in [2.9, 3.1] leaving y in
+// (1.11, 1.89) open: a 0.78 m gap whose edges lie just past the 0.05 m cell edges at 1.10 and
+// 1.90, so that the 0.05 m raster closes it to 0.70 m, the 0.025 m raster only to 0.75 m.
+World gap_world() {
+  World w;
+  w.add_box({3.0, 0.0}, {6.0, 0.2});
+  w.add_box({3.0, 3.0}, {6.0, 0.2});
+  w.add_box({0.0, 1.5}, {0.2, 3.0});
+  w.add_box({6.0, 1.5}, {0.2, 3.0});
+  w.add_box({3.0, 0.555}, {0.2, 1.11});
+  w.add_box({3.0, 2.445}, {0.2, 1.11});
+  return w;
+}
+
+TEST(FootprintSearch, AFinerCollisionRasterPassesAGapTheMapsRasterCloses) {
+  const World w = gap_world();
+  const Aabb2 bounds{{0.0, 0.0}, {6.0, 3.0}};
+  const Pose2 start(0.8, 1.5, 0.0);
+  const Vec2 goal(5.2, 1.5);
+  // The 0.7 m chair with the 0.02 m sweep margin needs 0.74 m.
+  FootprintSearch coarse(Footprint::rectangle());
+  coarse.set_grid(OccupancyGrid::from_world(w, bounds, 0.05));
+  const FootprintPath closed = coarse.plan(start, goal);
+  EXPECT_FALSE(closed.found);
+  EXPECT_EQ(closed.reason, "exhausted: no way through");
+
+  FootprintSearchParams p;
+  p.collision_subdivision = 2;
+  FootprintSearch fine(Footprint::rectangle(), p);
+  const OccupancyGrid raster = OccupancyGrid::from_world(w, bounds, 0.025);
+  fine.set_grid(raster);
+  // States and fits_some_heading on the 0.05 m lattice, collisions on the 0.025 m raster.
+  EXPECT_EQ(fine.grid().rows(), 60);
+  EXPECT_EQ(fine.grid().cols(), 120);
+  EXPECT_DOUBLE_EQ(fine.grid().resolution(), 0.05);
+  EXPECT_EQ(fine.collision_grid().rows(), 120);
+  EXPECT_DOUBLE_EQ(fine.collision_grid().resolution(), 0.025);
+  // A lattice cell is blocked when any of its 2 x 2 raster cells is.
+  for (int r = 0; r < 60; ++r) {
+    for (int c = 0; c < 120; ++c) {
+      const bool any = raster.is_blocked({2 * r, 2 * c}) || raster.is_blocked({2 * r + 1, 2 * c}) ||
+                       raster.is_blocked({2 * r, 2 * c + 1}) ||
+                       raster.is_blocked({2 * r + 1, 2 * c + 1});
+      ASSERT_EQ(fine.grid().is_blocked({r, c}), any) << r << ", " << c;
+    }
+  }
+  const FootprintPath through = fine.plan(start, goal);
+  ASSERT_TRUE(through.found) << through.reason;
+  expect_path_free(fine.footprint(), raster, through);
+  // Blocking the gap's middle raster cells closes it again, and marks the lattice cell.
+  fine.update_cells({raster.world_to_cell({3.0, 1.49}), raster.world_to_cell({3.0, 1.51})});
+  EXPECT_TRUE(fine.grid().is_blocked(fine.grid().world_to_cell({3.0, 1.5})));
+  EXPECT_FALSE(fine.plan(start, goal).found);
+  // The raster must split into whole lattice cells.
+  testing::expect_throw_message([&] { fine.set_grid(OccupancyGrid(61, 120, 0.025)); },
+                                "collision_subdivision 2");
+}
+
 TEST(FootprintSearch, ExpansionCapIsReported) {
   FootprintSearchParams params;
   params.max_expansions = 50;
@@ -503,6 +562,8 @@ TEST(FootprintSearch, BadParamsNameTheField) {
                      "sweep_margin must be positive, got 0");
   expect_throws_with([&] { with([](auto& p) { p.max_expansions = 0; }).validate(); },
                      "max_expansions must be in [1, 2147483647], got 0");
+  expect_throws_with([&] { with([](auto& p) { p.collision_subdivision = 0; }).validate(); },
+                     "collision_subdivision must be in [1, 16], got 0");
   expect_throws_with([&] { with([](auto& p) { p.heuristic_weight = 0.5; }).validate(); },
                      "heuristic_weight must be at least 1, got 0.5");
   expect_throws_with([&] { with([](auto& p) { p.turn_cost = INFINITY; }).validate(); },

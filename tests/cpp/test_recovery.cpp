@@ -59,6 +59,49 @@ TEST(Recovery, TriesReplanPivotReverseWaitInTurnAndSkipsReverseWhenNotAllowed) {
   EXPECT_EQ(forward.summary(), "1 re-plan, 1 pivot, 1 wait");
 }
 
+TEST(Recovery, ACycleThatComesBackWhereTheLastBeganIsALoop) {
+  Recovery r(params(), Footprint::rectangle(), kDt);
+  r.observe(5.0, 0.0);
+  const Vec2 spot(2.0, 1.0);
+  double t = 5.0;
+  // The first cycle, from the spot: replan, pivot, reverse (backing up 1 m), wait.
+  for (int k = 0; k < 4; ++k, t += 5.0) {
+    const Vec2 at = k == 3 ? Vec2(1.0, 1.0) : spot;
+    r.moved_to(at);
+    r.start(t, at);
+    r.end(t);
+    EXPECT_FALSE(r.looping()) << k;
+  }
+  // Back at the spot (a rebase while backing up made that look like progress), the next cycles
+  // begin there: the second return is a loop, whose spot is the first cycle's.
+  for (int cycle = 1; cycle <= Recovery::kLoopReturns; ++cycle) {
+    r.moved_to(spot + Vec2(0.3, 0.0));
+    ASSERT_EQ(r.start(t, spot + Vec2(0.3, 0.0)), RecoveryKind::Replan);
+    r.end(t);
+    t += 5.0;
+    EXPECT_EQ(r.looping(), cycle == Recovery::kLoopReturns) << cycle;
+    if (cycle == Recovery::kLoopReturns) break;
+    for (int k = 0; k < 3; ++k, t += 5.0) {
+      r.start(t, spot);
+      r.end(t);
+    }
+  }
+  EXPECT_EQ(r.loop_spot(), spot);
+  // Leaving the spot by more than kLoopLeave forgets it.
+  r.moved_to(spot + Vec2(Recovery::kLoopLeave + 0.01, 0.0));
+  EXPECT_FALSE(r.looping());
+  // A cycle elsewhere is no loop either.
+  Recovery other(params(), Footprint::rectangle(), kDt);
+  other.observe(5.0, 0.0);
+  for (int k = 0; k < 5; ++k) {
+    const Vec2 at(1.0 * k, 0.0);
+    other.moved_to(at);
+    other.start(5.0 * (k + 1), at);
+    other.end(5.0 * (k + 1));
+  }
+  EXPECT_FALSE(other.looping());
+}
+
 TEST(Recovery, PivotTurnsTowardTheWaypointAndStopsAligned) {
   Recovery r(params(), Footprint::rectangle(), kDt);
   World free;

@@ -12,6 +12,8 @@
 #include "chairnav/errors.hpp"
 #include "chairnav/footprint_search.hpp"
 #include "chairnav/refined_path.hpp"
+#include "chairnav/sensor.hpp"
+#include "chairnav/world.hpp"
 
 namespace chairnav {
 namespace {
@@ -78,8 +80,63 @@ TEST(RefinedPath, AWideGapIsNotImpassableAndTheRefinedPathIsCollisionFree) {
   FootprintSearch check(Footprint::rectangle());
   check.set_grid(g);
   for (const Pose2& p : refined.poses()) EXPECT_FALSE(check.collides(p));
-  // The goal is 4.7 m away, within the 7 m horizon: the path ends at it.
-  EXPECT_LT((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(), 0.3 + 1e-9);
+  // The goal is 4.7 m away, within the 7 m horizon: the path ends at it (within 0.8 of the
+  // navigator's 0.5 m tolerance).
+  EXPECT_LT((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(), 0.4 + 1e-9);
+}
+
+// The wall of wall_with_gap as obstacles: open in y in (1.11, 1.89), a 0.78 m gap that the
+// 0.05 m raster closes to 0.70 m (its edges lie just past cell edges) and 0.025 m to 0.75 m.
+World gap_world() {
+  World w;
+  w.add_box({3.0, 0.0}, {6.0, 0.1});
+  w.add_box({3.0, 3.0}, {6.0, 0.1});
+  w.add_box({0.0, 1.5}, {0.1, 3.0});
+  w.add_box({6.0, 1.5}, {0.1, 3.0});
+  w.add_box({3.0, 0.555}, {0.2, 1.11});
+  w.add_box({3.0, 2.445}, {0.2, 1.11});
+  return w;
+}
+
+TEST(RefinedPath, TheKnownObstaclesRasterisedFinerPassAGapThePriorCloses) {
+  const World w = gap_world();
+  const OccupancyGrid prior = OccupancyGrid::from_world(w, {{0.0, 0.0}, {6.0, 3.0}}, 0.05);
+  const Pose2 start(0.8, 1.5, 0.0);
+  RefinementParams p;
+  p.collision_subdivision = 1;
+  RefinedPath coarse(Footprint::rectangle(), prior, w, p);
+  EXPECT_FALSE(coarse.refine(start, centres(prior, straight_path(prior)), {5.2, 1.5}));
+  p.collision_subdivision = 2;
+  RefinedPath fine(Footprint::rectangle(), prior, w, p);
+  ASSERT_TRUE(fine.refine(start, centres(prior, straight_path(prior)), {5.2, 1.5}))
+      << fine.last().reason;
+  // The prior split into subcells is no finer than the prior: closed again.
+  RefinedPath split(Footprint::rectangle(), prior, p);
+  EXPECT_FALSE(split.refine(start, centres(prior, straight_path(prior)), {5.2, 1.5}));
+
+  // Hits on something new in the gap block the path ahead; hits on the known wall do not.
+  auto scan_of = [](const std::vector<Vec2>& points) {
+    Scan scan;
+    scan.origin = Pose2(0.8, 1.5, 0.0);
+    for (const Vec2& p : points) {
+      const Vec2 d = p - scan.origin.position();
+      scan.hit_beams.push_back(static_cast<int>(scan.angles.size()));
+      scan.angles.push_back(std::atan2(d.y(), d.x()));
+      scan.ranges.push_back(d.norm());
+      scan.hit.push_back(true);
+      scan.points.push_back(p);
+      scan.hit_ranges.push_back(d.norm());
+    }
+    return scan;
+  };
+  std::vector<Vec2> on_wall, in_gap;
+  for (double y = 0.2; y < 1.1; y += 0.05) on_wall.emplace_back(2.9, y);
+  for (double y = 1.45; y < 1.56; y += 0.02) in_gap.emplace_back(2.95, y);
+  EXPECT_FALSE(fine.add_hits(scan_of(on_wall)));
+  EXPECT_TRUE(fine.valid());
+  EXPECT_TRUE(fine.add_hits(scan_of(in_gap)));
+  EXPECT_FALSE(fine.valid());
+  EXPECT_FALSE(fine.refine(start, centres(prior, straight_path(prior)), {5.2, 1.5}));
 }
 
 TEST(RefinedPath, TheCarrotRunsAlongThePathAtTheLookahead) {
@@ -96,13 +153,14 @@ TEST(RefinedPath, TheCarrotRunsAlongThePathAtTheLookahead) {
     last_x = c.x();
     const double ahead = (c - pose.position()).norm();
     // Along a nearly straight path the carrot is the look-ahead away (less once it is the goal).
-    if ((pose.position() - Vec2(5.5, 1.5)).norm() > 1.0) {
+    if ((pose.position() - refined.poses().back().position()).norm() > 0.9) {
       EXPECT_NEAR(ahead, 0.8, 0.12);
     }
   }
   // Past the end, the end itself (within the goal tolerance of the goal).
   EXPECT_EQ(refined.carrot(refined.poses().back()), refined.poses().back().position());
-  EXPECT_LE((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(), 0.3 + 1e-9);
+  EXPECT_LE((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(),
+            0.8 * p.goal_tolerance + 1e-9);
 }
 
 TEST(RefinedPath, ObstaclesOnThePathAheadInvalidateItAndOthersDoNot) {

@@ -99,3 +99,35 @@ def test_caller_heuristic_and_errors(door_grid):
     with pytest.raises(ValueError, match="start"):
         search.plan(cn.Pose2(math.nan, 1.3, 0.0), (4.5, 4.0))
     assert "FootprintSearch(headings=72, grid=120x160)" == repr(search)
+
+
+def test_a_finer_collision_raster_passes_a_gap_the_coarse_one_closes():
+    # A wall across a 6 x 3 m room leaving y in (1.11, 1.89) open: 0.78 m, its edges just past
+    # the 0.05 m cell edges, so that the 0.05 m raster closes it to 0.70 m (the 0.7 m chair with
+    # the 0.02 m sweep margin needs 0.74 m) and the 0.025 m raster only to 0.75 m.
+    world = cn.World()
+    for centre, size in [((3.0, 0.0), (6.0, 0.2)), ((3.0, 3.0), (6.0, 0.2)), ((0.0, 1.5), (0.2, 3.0)),
+                         ((6.0, 1.5), (0.2, 3.0)), ((3.0, 0.555), (0.2, 1.11)),
+                         ((3.0, 2.445), (0.2, 1.11))]:
+        world.add_box(centre, size)
+    bounds = ((0.0, 6.0), (0.0, 3.0))
+    start, goal = cn.Pose2(0.8, 1.5, 0.0), (5.2, 1.5)
+    coarse = cn.FootprintSearch(cn.Footprint.rectangle())
+    coarse.set_grid(cn.OccupancyGrid.from_world(world, bounds, 0.05))
+    assert coarse.plan(start, goal).reason == "exhausted: no way through"
+    fine = cn.FootprintSearch(cn.Footprint.rectangle(),
+                              cn.FootprintSearchParams(collision_subdivision=2))
+    raster = cn.OccupancyGrid.from_world(world, bounds, 0.025)
+    fine.set_grid(raster)
+    assert fine.grid.shape == (60, 120) and fine.grid.resolution == 0.05
+    assert fine.collision_grid == raster
+    # The lattice cell is blocked where any of its 2 x 2 raster cells is.
+    b = raster.blocked
+    assert np.array_equal(fine.grid.blocked, b[0::2, 0::2] | b[1::2, 0::2] | b[0::2, 1::2] | b[1::2, 1::2])
+    path = fine.plan(start, goal)
+    assert path.found, path.reason
+    assert not any(fine.collides(cn.Pose2(*p)) for p in path.poses)
+    with pytest.raises(ValueError, match="collision_subdivision 2"):
+        fine.set_grid(cn.OccupancyGrid(np.zeros((61, 120), dtype=bool), resolution=0.025))
+    with pytest.raises(ValueError, match=r"collision_subdivision must be in \[1, 16\], got 0"):
+        cn.FootprintSearchParams(collision_subdivision=0)

@@ -322,6 +322,7 @@ NAVIGATOR_VALUES = {
     "refine_path": False,
     "follow_refined_path": True,
     "refine_horizon": 5.0,
+    "refine_subdivision": 3,
     "lookahead": 1.2,
     "fine_grid_resolution": 0.2,
     "track_tight": False,

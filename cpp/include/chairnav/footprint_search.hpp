@@ -33,7 +33,14 @@ struct FootprintSearchParams {
   /// costs up to clearance_cost times its length more, in proportion to how much less [-].
   /// 0: shortest paths, hugging walls at the sweep margin.
   double clearance_cost{1.0};
-  double clearance_ref{0.3};   ///< [m]
+  double clearance_ref{0.3};  ///< [m]
+  /// A softer margin for the corners, which the centre's distance above does not see: a motion
+  /// ending where the footprint grown by soft_margin [m] meets a blocked cell costs soft_cost
+  /// times its length more [-]. Where there is room the path keeps the corners that far off
+  /// (room for the chair's tracking error); in a gap narrower than that it still passes, at
+  /// sweep_margin. 0 cost: off.
+  double soft_margin{0.05};
+  double soft_cost{1.0};
   double goal_tolerance{0.3};  ///< [m] the axle must end this close to the goal point
   /// [m] side of the square search box, centred on the start-goal midpoint (grown to contain both
   /// with the chair's bounding radius around them, clipped to the grid). The axle never leaves it.
@@ -47,6 +54,12 @@ struct FootprintSearchParams {
   /// Every this many expansions (and at the start) try the analytic shot: pivot to face the goal,
   /// then drive straight to it. 0: off.
   int shot_interval{10};
+  /// The grid given to set_grid() is this many times finer per axis than the search lattice:
+  /// collisions are checked on it (a cell blocked where an obstacle overlaps loses up to a cell
+  /// of every gap on each side, so a finer raster passes gaps a coarse one closes), while the
+  /// states, the heuristic and fits_some_heading() live on cells `collision_subdivision` times
+  /// coarser, which keeps the search as fast. 1: one grid for both.
+  int collision_subdivision{1};
 
   /// Throws InvalidArgument naming the first bad field (NaN, negative, out of range).
   void validate() const;
@@ -96,9 +109,13 @@ class FootprintSearch {
   /// The raw occupancy grid (a cell is blocked where an obstacle overlaps it; not inflated).
   /// Builds the distance transform and the per-row blocked counts once; outside the grid counts
   /// as blocked.
+  /// With collision_subdivision n > 1 its rows and columns must be multiples of n (else
+  /// InvalidArgument): the lattice (grid()) is that grid coarsened n x n, a cell blocked when any
+  /// of its n x n is.
   void set_grid(const OccupancyGrid& obstacles);
   /// Newly blocked cells (a sensor's hits): updates the grid and everything cached. Blocking only;
   /// an out-of-grid cell throws InvalidArgument (and nothing changes).
+  /// The cells are those of the collision grid (collision_grid(); grid() when n = 1).
   void update_cells(const std::vector<Cell>& cells);
 
   /// True iff the footprint at `pose`, grown by `margin` [m], overlaps a blocked cell square
@@ -119,7 +136,10 @@ class FootprintSearch {
   const Footprint& footprint() const { return footprint_; }
   const FootprintSearchParams& params() const { return params_; }
   /// The grid with every update applied (throws InvalidArgument before set_grid()).
+  /// That is the lattice: the grid of fits_some_heading() and of plan()'s heuristic.
   const OccupancyGrid& grid() const;
+  /// The raster collisions are checked on, with every update applied (grid() when n = 1).
+  const OccupancyGrid& collision_grid() const;
   bool has_grid() const { return has_grid_; }
 
  private:
@@ -151,11 +171,9 @@ class FootprintSearch {
   bool hits_rows(double x, double y, double c, double s, double margin) const;
   // Distance-field shortcuts only: 1 collides, 0 free, -1 cannot tell.
   int quick_check(double x, double y, double c, double s, double margin) const;
-  bool fits_heading_at(int row, int col, int k) const;
   bool fits_uncached(int row, int col) const;
   bool fits_cell(int row, int col) const;  // cached, unchecked
   void build_primitives();
-  void build_masks();
   void compute_distance_field();
   void compute_row_counts(int row);
   double edt_at(double x, double y) const;  // [m]; -1 outside the padded grid
@@ -186,12 +204,10 @@ class FootprintSearch {
   double cap_{0.0};
   // Per row: blocked cells in columns [0, c) at [row * (cols + 1) + c].
   std::vector<std::int32_t> row_counts_;
-  // Per heading bin: the cell rows (drow, dcol0, dcol1) the footprint overlaps with its axle at a
-  // cell centre (exact: the grid is translation invariant by whole cells).
-  struct Span {
-    int drow, dcol0, dcol1;
-  };
-  std::vector<std::vector<Span>> masks_;
+  // The search lattice: grid_ coarsened sub_ x sub_ (a copy of it when sub_ is 1).
+  OccupancyGrid lattice_{1, 1};
+  double lres_{1.0};
+  int sub_{1};
   mutable std::vector<std::uint8_t> fits_;  // 0 unknown, 1 fits, 2 does not
   mutable int fit_hint_{0};
 

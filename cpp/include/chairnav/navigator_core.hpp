@@ -105,6 +105,12 @@ struct NavigatorParams {
   double refine_horizon{7.0};        ///< [m]
   double lookahead{0.8};             ///< [m]
   double fine_grid_resolution{0.1};  ///< [m/cell] costs and refinement only on grids this fine
+  /// The footprint search checks collisions on a raster this many times finer per axis than the
+  /// map's (the known obstacles rasterised again, every scan hit marked): a 5 cm raster loses up
+  /// to 5 cm of a gap on each side, which closed the gaps of 1.1-1.6 chair widths the post
+  /// fields have (FootprintSearchParams::collision_subdivision). Its states stay on the map's
+  /// cells. 1: the map's raster.
+  int refine_subdivision{2};
   /// Tight passages (path_tracker.hpp): where the refined path's outline, grown by
   /// tight_clearance, meets an obstacle within 1 m ahead of the chair (or 0.3 m behind), or the
   /// path turns on the spot within 1 m, the navigator tracks that path itself at up to

@@ -31,14 +31,17 @@ struct CostLayer {
 /// map: no wall is ever crossed, however coarse the grid) or when its centre lies within the
 /// inflation radius of a known obstacle (exact distances to the shapes) or of a sensed cell's
 /// square. Sensed cells become boxes of the perceived world (or, where such a box would overlap
-/// the chair, a 5 cm box at the hit point).
+/// the chair, a 5 cm box at the hit point). With a `subdivision` n > 1 the boxes are those of
+/// the cells n times finer per axis that the hits fall in (the raster the footprint search checks
+/// collisions on: the local planners and the bumper then see the gaps it passes as wide as it
+/// does); the c-space and the sensed cells stay the map's.
 class PerceivedMap {
  public:
   /// The prior map of `world`'s known obstacles over `bounds` [m] at `resolution` [m/cell];
   /// `radius` [m] is the c-space inflation. With `plan` false no c-space is built (the
   /// navigator without a global planner): the c-space is then the raw map.
   PerceivedMap(const World& world, const Aabb2& bounds, double resolution, double radius, bool plan,
-               const CostLayer& costs = {});
+               const CostLayer& costs = {}, int subdivision = 1);
 
   const OccupancyGrid& prior() const { return raw_; }
   const OccupancyGrid& cspace() const { return cspace_; }
@@ -69,7 +72,7 @@ class PerceivedMap {
   void build_cspace(const World& world);
   void build_costs();
   void stamp_costs(const Cell& blocked, std::vector<Cell>* raised);
-  void add_sensed_box(const Cell& c, const Vec2& hit, const Footprint& footprint,
+  void add_sensed_box(const Vec2& centre, double side, const Vec2& hit, const Footprint& footprint,
                       const Pose2& pose);
 
   OccupancyGrid raw_;
@@ -87,6 +90,8 @@ class PerceivedMap {
   std::vector<std::uint8_t> raised_mark_;  // scratch: cell already in `raised`
   std::vector<std::uint8_t> sensed_;       // per cell: a beam hit it, the prior map was free
   std::vector<Cell> sensed_list_;
+  int subdivision_{1};
+  OccupancyGrid fine_{1, 1};  // subdivision > 1: the finer cells that have a sensed box
 };
 
 }  // namespace chairnav

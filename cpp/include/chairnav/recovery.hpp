@@ -65,6 +65,23 @@ class Recovery {
   bool due(double t) const;
   /// Starts the next recovery of the cycle and returns it (Replan is done by the caller at once).
   RecoveryKind start(double t);
+  /// The same, the chair's axle at `at` [m]: cycles (their re-plans) that start within
+  /// kLoopRadius of where an earlier one started, the chair not having been farther than
+  /// kLoopLeave from there since, count as returns; kLoopReturns of them make looping() true
+  /// (one return still gets through often: the cycle's pivot and reverse change the approach).
+  RecoveryKind start(double t, const Vec2& at);
+  /// Where the chair is now [m] (each control step): leaving the spot of the last cycle by more
+  /// than kLoopLeave forgets it.
+  void moved_to(const Vec2& at);
+  /// The recoveries brought the chair back where they began: every rebase of the way left (a
+  /// re-plan while backing up) made the return look like progress, so the progress checker
+  /// alone would never end the run. The navigator ends it stuck.
+  bool looping() const { return loops_ >= kLoopReturns; }
+  /// Where the looping cycles began [m].
+  const Vec2& loop_spot() const { return spot_; }
+  static constexpr double kLoopRadius = 0.5;  ///< [m]
+  static constexpr double kLoopLeave = 1.5;   ///< [m] more than a reverse recovery backs up
+  static constexpr int kLoopReturns = 2;
   /// The active behaviour (None when the planner drives).
   RecoveryKind active() const { return active_; }
   /// This step's command of the active behaviour, checked against the `perceived` obstacles; when
@@ -101,6 +118,9 @@ class Recovery {
   int tried_[5]{0, 0, 0, 0, 0};
   int reversals_{0};
   double reversed_{0.0};
+  bool have_spot_{false};
+  Vec2 spot_{0.0, 0.0};
+  int loops_{0};
 };
 
 }  // namespace chairnav

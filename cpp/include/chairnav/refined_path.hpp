@@ -15,6 +15,8 @@
 #include "chairnav/footprint_search.hpp"
 #include "chairnav/geometry.hpp"
 #include "chairnav/grid.hpp"
+#include "chairnav/sensor.hpp"
+#include "chairnav/world.hpp"
 
 namespace chairnav {
 
@@ -32,9 +34,11 @@ struct RefinementParams {
   double pivot_threshold{0.35};
   double pivot_reach{0.1};  ///< the chair pivots once its axle is this close to the spot [m]
   double pivot_done{0.05};  ///< the pivot ends this close to the path's heading [rad]
-  /// The navigator's goal tolerance [m]: the path ends within 0.8 of it (at most 0.3 m) of the
-  /// goal.
+  /// The navigator's goal tolerance [m]: the path ends within 0.8 times it of the goal.
   double goal_tolerance{0.5};
+  /// The search's collision raster is this many times finer per axis than the prior map
+  /// (FootprintSearchParams::collision_subdivision), the known obstacles rasterised again on it.
+  int collision_subdivision{2};
   void validate() const;
 };
 
@@ -58,9 +62,18 @@ struct PathReference {
 /// A refined path and its carrot. Not thread-safe (the search reuses scratch buffers).
 class RefinedPath {
  public:
-  /// On `prior` (the raw prior map; sensed cells come through add_obstacles). Inactive when
-  /// disabled or when the grid is coarser than max_resolution.
-  RefinedPath(const Footprint& footprint, const OccupancyGrid& prior, const RefinementParams& p);
+  /// On `prior` (the raw prior map; sensed cells come through add_obstacles or add_hits).
+  /// Inactive when disabled or when the grid is coarser than max_resolution. The search's
+  /// collision raster is `known` (the obstacles `prior` was rasterised from) rasterised again at
+  /// the prior's resolution / collision_subdivision; without `known`, `prior` split into
+  /// subcells (no finer than the prior, as for a map image).
+  RefinedPath(const Footprint& footprint, const OccupancyGrid& prior, const World* known,
+              const RefinementParams& p);
+  RefinedPath(const Footprint& footprint, const OccupancyGrid& prior, const RefinementParams& p)
+      : RefinedPath(footprint, prior, nullptr, p) {}
+  RefinedPath(const Footprint& footprint, const OccupancyGrid& prior, const World& known,
+              const RefinementParams& p)
+      : RefinedPath(footprint, prior, &known, p) {}
 
   bool active() const { return active_; }
   const RefinementParams& params() const { return params_; }
@@ -71,8 +84,13 @@ class RefinedPath {
   const std::vector<Pose2>& poses() const { return last_.poses; }
   std::size_t searches() const { return searches_; }
 
-  /// Newly sensed (raw) cells. Returns true when they block the refined path ahead.
+  /// Newly sensed (raw) cells of the prior's grid, every subcell blocked. Returns true when they
+  /// block the refined path ahead.
   bool add_obstacles(const std::vector<Cell>& cells);
+  /// A scan's hits, each blocking the collision raster's cell it lies in (hit_cell): the finer
+  /// raster keeps what a prior cell would round away. Returns true when they block the refined
+  /// path ahead.
+  bool add_hits(const Scan& scan);
   /// Searches from `pose` toward the point `horizon` along `path` (cell centres of the D* path,
   /// chair to goal) or the goal itself when nearer; true when a path was found.
   bool refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal);
@@ -117,6 +135,7 @@ class RefinedPath {
 
  private:
   static FootprintSearchParams search_params(const RefinementParams& p);
+  bool blocks_ahead();  // a pose of the path ahead collides: invalidates it
   RefinementParams params_;
   bool active_{false};
   bool valid_{false};
@@ -129,6 +148,7 @@ class RefinedPath {
   double tail_{0.0};            // the D* path's length beyond the search's target [m]
   std::size_t near_{0};         // index of the pose nearest the chair, last time asked
   std::size_t searches_{0};
+  std::vector<Cell> hit_scratch_;  // add_hits' cells (reused: no allocation per scan)
 };
 
 /// Whether a footprint of bounding radius `rho` [m] (about the axle) turning on the spot at

@@ -20,6 +20,10 @@ Usage::
 
     python benchmarks/bench_refinement.py              # 30 worlds
     python benchmarks/bench_refinement.py --worlds 8   # a quick one
+    python benchmarks/bench_refinement.py --subdivision 1   # collisions on the 0.05 m raster
+
+Collisions are checked on the known obstacles rasterised ``--subdivision`` times finer per axis
+(default 2, the navigator's ``refine_subdivision``), the search lattice staying on the map's cells.
 """
 
 from __future__ import annotations
@@ -57,6 +61,17 @@ def local_goal(grid: cn.OccupancyGrid, inflated: cn.OccupancyGrid, start, goal, 
     return tuple(pts[-1])
 
 
+def collision_raster(world, grid: cn.OccupancyGrid, n: int) -> cn.OccupancyGrid:
+    """`world` rasterised over exactly `grid`'s cells split n x n, as the navigator's refinement
+    does (bounds half a subcell short of the far edges, so the shape is n times the grid's)."""
+    if n == 1:
+        return grid
+    res = grid.resolution / n
+    (x0, _), (y0, _) = grid.bounds
+    bounds = ((x0, x0 + (grid.cols * n - 0.5) * res), (y0, y0 + (grid.rows * n - 0.5) * res))
+    return cn.OccupancyGrid.from_world(world, bounds, res)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--worlds", type=int, default=30)
@@ -65,16 +80,19 @@ def main(argv=None) -> int:
     ap.add_argument("--window", type=float, default=10.0, help="[m] search box side")
     ap.add_argument("--resolution", type=float, default=0.05, help="[m/cell]")
     ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--subdivision", type=int, default=2,
+                    help="collision raster this many times finer per axis (the navigator's "
+                         "refine_subdivision; 1: the map's raster)")
     args = ap.parse_args(argv)
 
     families = args.families.split(",")
-    params = cn.FootprintSearchParams(window=args.window)
+    params = cn.FootprintSearchParams(window=args.window, collision_subdivision=args.subdivision)
     first, repeat, expanded = [], [], []
     reasons = collections.Counter()
     print(
         f"FootprintSearch on {args.worlds} generated worlds, {args.resolution} m cells, "
         f"{params.headings} headings, {args.window} m window, goal {args.ahead} m ahead on the "
-        "D* Lite path"
+        f"D* Lite path, collisions on a raster {args.subdivision} x finer"
     )
     print(
         f"{'world':<14} {'cells':>9} {'found':>6} {'first ms':>9} {'repeat ms':>10} "
@@ -95,7 +113,7 @@ def main(argv=None) -> int:
             continue
         if search is None or search.footprint.length != chair.length:
             search = cn.FootprintSearch(chair, params)
-        search.set_grid(grid)
+        search.set_grid(collision_raster(scn.world, grid, args.subdivision))
         runs = [search.plan(scn.start, goal) for _ in range(args.repeats)]
         r0 = runs[0]
         times = [r.compute_time for r in runs[1:]] or [r0.compute_time]

@@ -233,7 +233,8 @@ struct FieldList<NavigatorParams> {
              "steer to a carrot on the refined path instead of the way-points"),
         desc("refine_horizon", &N::refine_horizon, "refine this much of the path ahead [m]"),
         desc("refine_subdivision", &N::refine_subdivision,
-             "the footprint search's collision raster is this many times finer per axis"),
+             "the footprint search's collision raster is this many times finer per axis "
+             "(0: cells at most 4 % of the footprint's width)"),
         desc("lookahead", &N::lookahead, "the carrot's distance along the path [m]"),
         desc("waypoint_lookahead", &N::waypoint_lookahead,
              "steer to the point this far along the way-points (0: the way-point; negative: "

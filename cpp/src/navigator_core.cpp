@@ -32,16 +32,30 @@ std::string to_string(NavStatus status) {
 
 namespace {
 
-// The navigator's refine_* fields and goal tolerance, for RefinedPath.
-RefinementParams refinement_params(const NavigatorParams& np) {
+// The navigator's refine_* fields and goal tolerance, for RefinedPath; `subdivision`: the
+// collision raster's (refine_subdivision_for).
+RefinementParams refinement_params(const NavigatorParams& np, int subdivision = 1) {
   RefinementParams r;
   r.enabled = np.use_global_planner && np.refine_path;
   r.horizon = np.refine_horizon;
   r.lookahead = np.lookahead;
   r.max_resolution = np.fine_grid_resolution;
-  r.collision_subdivision = np.refine_subdivision;
   r.goal_tolerance = np.goal_tolerance;
+  r.collision_subdivision = subdivision;
   return r;
+}
+
+// refine_subdivision, or with 0 the automatic one: collision cells at most 4 % of the
+// footprint's width (a disc's diameter), 8 at most. A raster cell loses up to a cell of a gap on
+// each side, so the finer it is beside the chair, the narrower the gaps that still pass: the
+// 0.7 m chair on 5 cm cells gets 2 (2.5 cm), the 0.33 m field-test robot 4 (1.25 cm). Only
+// where the refinement runs (else 1).
+int refine_subdivision_for(const NavigatorParams& np, const Footprint& fp, double resolution) {
+  if (!refinement_params(np).enabled || resolution > np.fine_grid_resolution) return 1;
+  if (np.refine_subdivision > 0) return np.refine_subdivision;
+  const double width = fp.shape() == Footprint::Shape::Circle ? 2.0 * fp.radius() : fp.width();
+  const double n = std::ceil(resolution / (0.04 * width) - 1e-9);
+  return static_cast<int>(std::clamp(n, 1.0, 8.0));
 }
 
 }  // namespace
@@ -64,6 +78,10 @@ void NavigatorParams::validate() const {
   CostLayer{cost_weight, cost_scaling_factor, cost_radius}.validate();
   recovery_params().validate();
   refinement_params(*this).validate();
+  if (refine_subdivision < 0 || refine_subdivision > 16) {
+    throw InvalidArgument("refine_subdivision must be in [0, 16], got " +
+                          std::to_string(refine_subdivision));
+  }
   require_non_negative(tight_clearance, "tight_clearance");
   TrackerParams{tight_speed}.validate();
   require_positive(tight_acceleration, "tight_acceleration");
@@ -149,12 +167,11 @@ struct NavigatorCore::Impl {
             CostLayer{resolution <= np.fine_grid_resolution ? np.cost_weight : 0.0,
                       np.cost_scaling_factor, np.cost_radius},
             // The sensed boxes on the footprint search's raster, where it runs.
-            refinement_params(np).enabled && resolution <= np.fine_grid_resolution
-                ? np.refine_subdivision
-                : 1),
+            refine_subdivision_for(np, fp, resolution)),
         global(map, g, {np.waypoint_radius, np.switch_on_line_of_sight, np.line_of_sight},
                np.use_global_planner),
-        refined(fp, map.prior(), known, refinement_params(np)),
+        refined(fp, map.prior(), known,
+                refinement_params(np, refine_subdivision_for(np, fp, resolution))),
         recovery(np.recovery_params(), fp, np.dt),
         smoother(np.smoother),
         pose(start) {

@@ -2825,7 +2825,7 @@ class NavigatorParams:
     @property
     def refine_subdivision(self) -> int:
         """
-        the footprint search's collision raster is this many times finer per axis
+        the footprint search's collision raster is this many times finer per axis (0: cells at most 4 % of the footprint's width)
         """
     @refine_subdivision.setter
     def refine_subdivision(self, arg1: typing.Any) -> None:

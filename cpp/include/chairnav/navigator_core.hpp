@@ -109,8 +109,9 @@ struct NavigatorParams {
   /// map's (the known obstacles rasterised again, every scan hit marked): a 5 cm raster loses up
   /// to 5 cm of a gap on each side, which closed the gaps of 1.1-1.6 chair widths the post
   /// fields have (FootprintSearchParams::collision_subdivision). Its states stay on the map's
-  /// cells. 1: the map's raster.
-  int refine_subdivision{2};
+  /// cells. 1: the map's raster; 0 (the default): automatic, cells at most 4 % of the footprint's
+  /// width (2 for the 1.1 x 0.7 m chair on 5 cm cells, 4 for the 0.33 m wide field-test robot).
+  int refine_subdivision{0};
   /// Tight passages (path_tracker.hpp): where the refined path's outline, grown by
   /// tight_clearance, meets an obstacle within 1 m ahead of the chair (or 0.3 m behind), or the
   /// path turns on the spot within 1 m, the navigator tracks that path itself at up to

@@ -283,15 +283,70 @@ bool FootprintSearch::fits_uncached(int row, int col) const {
   const int n = params_.headings;
   for (int i = 0; i < n; ++i) {
     const int k = (fit_hint_ + i) % n;
-    // The distance-field shortcuts first; the exact row-by-row check when they cannot tell.
+    // The distance-field shortcuts first; the exact per-heading cell mask when they cannot tell.
     const int q = quick_check(p.x(), p.y(), cos_[k], sin_[k], 0.0);
     if (q == 1) continue;
-    if (q == 0 || !hits_rows(p.x(), p.y(), cos_[k], sin_[k], 0.0)) {
+    if (q == 0 || fits_heading_at(row, col, k)) {
       fit_hint_ = k;
       return true;
     }
   }
   return false;
+}
+
+bool FootprintSearch::fits_heading_at(int row, int col, int k) const {
+  const int r0 = row * sub_, c0 = col * sub_;
+  for (const Span& sp : masks_[k]) {
+    const int rr = r0 + sp.drow;
+    const int a = c0 + sp.dcol0;
+    const int b = c0 + sp.dcol1;
+    if (rr < 0 || rr >= grid_.rows() || a < 0 || b >= grid_.cols()) return false;
+    if (blocked_in_row(rr, a, b)) return false;
+  }
+  return true;
+}
+
+void FootprintSearch::build_masks() {
+  // The lattice centre lies (sub_ / 2, sub_ / 2) raster cells from its first raster cell's corner.
+  const double cx = 0.5 * sub_ * res_, cy = cx;
+  masks_.assign(params_.headings, {});
+  for (int k = 0; k < params_.headings; ++k) {
+    if (footprint_.shape() == Footprint::Shape::Circle) {
+      const double rad = footprint_.radius();
+      const int r0 = static_cast<int>(std::floor((cy - rad - kEps) / res_));
+      const int r1 = static_cast<int>(std::floor((cy + rad + kEps) / res_));
+      for (int dr = r0; dr <= r1; ++dr) {
+        const double y0 = dr * res_ - cy - kEps, y1 = (dr + 1) * res_ - cy + kEps;
+        const double dy = (y0 <= 0.0 && y1 >= 0.0) ? 0.0 : std::min(std::abs(y0), std::abs(y1));
+        if (dy > rad) continue;
+        const double half = std::sqrt(rad * rad - dy * dy);
+        masks_[k].push_back({dr, static_cast<int>(std::floor((cx - half - kEps) / res_)),
+                             static_cast<int>(std::floor((cx + half + kEps) / res_))});
+      }
+      continue;
+    }
+    const double hl = 0.5 * footprint_.length(), hw = 0.5 * footprint_.width();
+    const double off = footprint_.offset();
+    const double bx[4] = {off - hl, off + hl, off + hl, off - hl};
+    const double by[4] = {-hw, -hw, hw, hw};
+    double px[4], py[4];
+    for (int i = 0; i < 4; ++i) {
+      px[i] = cos_[k] * bx[i] - sin_[k] * by[i];
+      py[i] = sin_[k] * bx[i] + cos_[k] * by[i];
+    }
+    const double ymin = std::min({py[0], py[1], py[2], py[3]});
+    const double ymax = std::max({py[0], py[1], py[2], py[3]});
+    const int r0 = static_cast<int>(std::floor((cy + ymin - kEps) / res_));
+    const int r1 = static_cast<int>(std::floor((cy + ymax + kEps) / res_));
+    for (int dr = r0; dr <= r1; ++dr) {
+      double xlo, xhi;
+      if (!strip_extent(px, py, 4, dr * res_ - cy - kEps, (dr + 1) * res_ - cy + kEps, xlo, xhi)) {
+        continue;
+      }
+      masks_[k].push_back({dr, static_cast<int>(std::floor((cx + xlo - kEps) / res_)),
+                           static_cast<int>(std::floor((cx + xhi + kEps) / res_))});
+    }
+  }
 }
 
 bool FootprintSearch::fits_some_heading(const Cell& c) const {
@@ -450,6 +505,7 @@ void FootprintSearch::set_grid(const OccupancyGrid& obstacles) {
   for (int r = 0; r < grid_.rows(); ++r) compute_row_counts(r);
   compute_distance_field();
   fits_.assign(lattice_.size(), 0);
+  build_masks();
   build_primitives();
   has_grid_ = true;
 }

@@ -279,6 +279,42 @@ TEST(FootprintSearch, FitsSomeHeadingMatchesBruteForce) {
   }
 }
 
+TEST(FootprintSearch, FitsSomeHeadingOnAFinerCollisionRasterMatchesBruteForce) {
+  // The lattice cell's centre lies on a raster cell corner (n = 2) or centre (n = 3): the masks
+  // are relative to the lattice cell, checked against the brute-force polygon/square test on the
+  // raster, for a rectangle and a disc (sizes off the raster's cell edges: exactly touching is
+  // where the two tests' closed-set tolerances differ).
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int n : {2, 3}) {
+    FootprintSearchParams params;
+    params.headings = 24;
+    params.collision_subdivision = n;
+    for (const Footprint& fp : {Footprint::rectangle(1.1, 0.69, 0.3), Footprint::circle(0.29)}) {
+      OccupancyGrid g(44 * n, 48 * n, 0.05 / n);
+      for (int r = 0; r < g.rows(); ++r) {
+        for (int c = 0; c < g.cols(); ++c) g.set_blocked({r, c}, u(rng) < 0.004 / (n * n));
+      }
+      FootprintSearch search(fp, params);
+      search.set_grid(g);
+      int fits = 0;
+      for (int r = 0; r < search.grid().rows(); ++r) {
+        for (int c = 0; c < search.grid().cols(); ++c) {
+          const Vec2 p = search.grid().cell_center({r, c});
+          bool truth = false;
+          for (int k = 0; k < params.headings && !truth; ++k) {
+            truth = !brute_collides(fp, g, Pose2(p.x(), p.y(), k * 2 * kPi / params.headings));
+          }
+          ASSERT_EQ(search.fits_some_heading({r, c}), truth)
+              << "n " << n << ", cell (" << r << ", " << c << ")";
+          fits += truth;
+        }
+      }
+      EXPECT_GT(fits, 0);
+    }
+  }
+}
+
 TEST(FootprintSearch, UpdateCellsMatchesRebuild) {
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.0, 1.0);

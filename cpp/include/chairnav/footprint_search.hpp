@@ -171,9 +171,11 @@ class FootprintSearch {
   bool hits_rows(double x, double y, double c, double s, double margin) const;
   // Distance-field shortcuts only: 1 collides, 0 free, -1 cannot tell.
   int quick_check(double x, double y, double c, double s, double margin) const;
+  bool fits_heading_at(int row, int col, int k) const;  // lattice cell, heading bin
   bool fits_uncached(int row, int col) const;
   bool fits_cell(int row, int col) const;  // cached, unchecked
   void build_primitives();
+  void build_masks();
   void compute_distance_field();
   void compute_row_counts(int row);
   double edt_at(double x, double y) const;  // [m]; -1 outside the padded grid
@@ -204,6 +206,13 @@ class FootprintSearch {
   double cap_{0.0};
   // Per row: blocked cells in columns [0, c) at [row * (cols + 1) + c].
   std::vector<std::int32_t> row_counts_;
+  // Per heading bin: the collision-raster rows (drow, dcol0, dcol1) the footprint overlaps with
+  // its axle at a lattice cell's centre, relative to the lattice cell's first raster cell (exact:
+  // the raster is translation invariant by whole lattice cells).
+  struct Span {
+    int drow, dcol0, dcol1;
+  };
+  std::vector<std::vector<Span>> masks_;
   // The search lattice: grid_ coarsened sub_ x sub_ (a copy of it when sub_ is 1).
   OccupancyGrid lattice_{1, 1};
   double lres_{1.0};

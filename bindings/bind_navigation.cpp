@@ -513,6 +513,9 @@ simulation) drives the same stack.)doc")
                                for (const auto& r : c.replans()) out.append(plan_dict(r));
                                return out;
                              })
+      .def_property_readonly(
+          "replan_count", [](const NavigatorCore& c) { return c.replans().size(); },
+          "len(replans), without building the plans' dicts (a driver can ask every step)")
       .def_property_readonly("path", [](const NavigatorCore& c) { return cells_array(c.path()); })
       .def_property_readonly(
           "waypoints", [](const NavigatorCore& c) { return points_array(c.waypoints()); }, "[m]")

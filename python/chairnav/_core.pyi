@@ -3058,6 +3058,11 @@ class NavigatorCore:
         footprint searches run so far
         """
     @property
+    def replan_count(self) -> int:
+        """
+        len(replans), without building the plans' dicts (a driver can ask every step)
+        """
+    @property
     def replans(self) -> list:
         ...
     @property

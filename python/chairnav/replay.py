@@ -135,8 +135,8 @@ def replay_bag(
                             range_min=float(s.range_min), range_max=float(s.range_max),
                             ranges=np.asarray(s.ranges, dtype=np.float64), mounting=mounting)
         step = stack.step(tuple(pose), float(t), scan)
-        if len(stack.replans) > n_replans:
-            n_replans = len(stack.replans)
+        if stack.replan_count > n_replans:
+            n_replans = stack.replan_count
             plans.append((float(t), np.asarray(stack.waypoints)))
         ts.append(float(t))
         poses.append(pose)

@@ -56,7 +56,7 @@ def test_a_loop_fed_laser_scans_drives_the_simulated_run(name):
     assert abs(len(xy) - len(run.x)) <= 2
     assert np.abs(xy[:n, 0] - run.x[:n]).max() < 1e-3
     assert np.abs(xy[:n, 1] - run.y[:n]).max() < 1e-3
-    assert len(stack.replans) == len(run.replans)
+    assert len(stack.replans) == len(run.replans) == stack.replan_count
 
 
 def test_laser_scan_layout_follows_ros():

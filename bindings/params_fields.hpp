@@ -248,6 +248,8 @@ struct FieldList<NavigatorParams> {
         desc("tight_speed", &N::tight_speed, "top speed in a tight passage [m/s]"),
         desc("tight_acceleration", &N::tight_acceleration,
              "the tracker's speed changes by at most this, except to stop [m/s^2]"),
+        desc("tight_heading_lead", &N::tight_heading_lead,
+             "the tracker pursues a point ahead of the axle, this times the footprint's length"),
         desc("switch_on_line_of_sight", &N::switch_on_line_of_sight,
              "switch once the next way-point is in straight view"),
         desc("safety_stop", &N::safety_stop, "the chair's bumper"),

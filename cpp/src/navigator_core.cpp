@@ -85,6 +85,7 @@ void NavigatorParams::validate() const {
   require_non_negative(tight_clearance, "tight_clearance");
   TrackerParams{tight_speed}.validate();
   require_positive(tight_acceleration, "tight_acceleration");
+  require_non_negative(tight_heading_lead, "tight_heading_lead");
   smoother.validate();
 }
 
@@ -454,11 +455,20 @@ struct NavigatorCore::Impl {
         desired = pivot_command(ref.turn);
       } else if (how.track) {
         // Room to turn toward the carrot on the spot is looked up only when the tracker would.
-        const Vec2 d = target - pose.position();
+        Vec2 aim = target;
+        if (params.tight_heading_lead > 0.0 && std::isfinite(ref.carrot_heading)) {
+          const double length = footprint.shape() == Footprint::Shape::Circle
+                                    ? 2.0 * footprint.radius()
+                                    : footprint.length();
+          aim += params.tight_heading_lead * length *
+                 Vec2(std::cos(ref.carrot_heading) - std::cos(pose.theta),
+                      std::sin(ref.carrot_heading) - std::sin(pose.theta));
+        }
+        const Vec2 d = aim - pose.position();
         const double to = std::atan2(d.y(), d.x());
         const double bearing = angle_difference(to, pose.theta);
         const bool turn_free = std::abs(bearing) > tracker.align && pivot_clear(bearing);
-        desired = track_path(pose, target, ref.stop, turn_free, tracker, params.limits);
+        desired = track_path(pose, aim, ref.stop, turn_free, tracker, params.limits);
         desired = comfortable(desired);
       } else {
         desired = planner->compute({pose, last_command}, target, map.perceived());

@@ -281,6 +281,7 @@ PathReference RefinedPath::reference(const Pose2& pose, double lookahead) const 
     }
     if (turn >= params_.pivot_threshold && std::abs(left) > params_.pivot_done) {
       ref.carrot = poses[k].position();
+      ref.carrot_heading = poses[k].theta;
       ref.stop = (p - ref.carrot).norm();
       ref.pivot_distance = ref.stop;
       if (ref.stop <= params_.pivot_reach) {
@@ -298,10 +299,13 @@ PathReference RefinedPath::reference(const Pose2& pose, double lookahead) const 
     // The path's end, not the goal: the search ends within its goal tolerance of the goal,
     // where the run counts as arrived, and the goal itself may be out of the outline's reach.
     ref.carrot = poses.back().position();
+    ref.carrot_heading = poses.back().theta;
     return ref;
   }
   const auto it = std::lower_bound(along_.begin() + static_cast<long>(k), along_.end(), want);
-  ref.carrot = poses[static_cast<std::size_t>(it - along_.begin())].position();
+  const std::size_t at = static_cast<std::size_t>(it - along_.begin());
+  ref.carrot = poses[at].position();
+  ref.carrot_heading = poses[at].theta;
   return ref;
 }
 

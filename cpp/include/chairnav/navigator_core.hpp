@@ -124,6 +124,14 @@ struct NavigatorParams {
   /// do (PsoParams.comfort_max_dv), except to stop: to turn on the spot it brakes at once. Its
   /// lateral acceleration v w stays within it too, unless the tracker itself asked for more.
   double tight_acceleration{0.5};
+  /// The tracker steers to its carrot shifted by l (e(path heading there) - e(chair heading)),
+  /// l = tight_heading_lead times the footprint's length (a disc's diameter) [-]: a point l ahead
+  /// of the axle on the chair is pursued toward the same point on the path, so the chair turns
+  /// toward the path's heading as well as its position (a pure pursuit of the axle alone lets a
+  /// long chair's nose swing into a jamb). 0: off. mixed-400, PSO: 0 gave 367 of 400 arrivals,
+  /// 0.18 372, 0.27 373, 0.5 m for every footprint 351; the larger, the more the tracker turns
+  /// (median sum |dw| 5.86, 7.24, 8.37 rad/s).
+  double tight_heading_lead{0.18};
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an

@@ -57,6 +57,8 @@ struct PathReference {
   /// How far the pivot the carrot stops at is [m]; infinity when none lies within the
   /// look-ahead.
   double pivot_distance{std::numeric_limits<double>::infinity()};
+  /// The path's heading at the carrot [rad] (the pose it was taken from; NaN without a path).
+  double carrot_heading{std::numeric_limits<double>::quiet_NaN()};
 };
 
 /// A refined path and its carrot. Not thread-safe (the search reuses scratch buffers).

@@ -34,7 +34,8 @@ resolution is 0.05 m, the usual resolution of ROS maps. Nothing in a world is tu
 
 :func:`check_solvable` (and its short form :func:`solvable`) is the solvability oracle: a
 necessary check that can prove a world unsolvable and a sufficient one that can prove it
-solvable (its docstring says what each proves). The named suites (:func:`suite_names`,
+solvable, for a chair that keeps :data:`ORACLE_MARGIN` (2 cm) from every obstacle (its docstring
+says what each proves). The named suites (:func:`suite_names`,
 :func:`suite`) keep only worlds the sufficient check proves, so every failure a suite shows is the
 navigation stack's; :func:`suite_rejections` counts the draws it left out. :func:`run_suite`
 and :func:`rates_table` run a suite and print its status rates.
@@ -71,6 +72,7 @@ __all__ = [
     "to_yaml_dict",
     "write_yaml",
     "check_solvable",
+    "ORACLE_MARGIN",
     "solvable",
     "suite_names",
     "suite",
@@ -787,9 +789,9 @@ _DIRECTIONS = sorted(
 class _Certifier:
     """Rotate-and-drive search on the true world with exact FCL checks (see check_solvable)."""
 
-    def __init__(self, scn, step, max_expansions):
+    def __init__(self, scn, step, max_expansions, margin):
         self.world = _with_bounds_walls(scn.world, scn.bounds)
-        self.fp = scn.footprint
+        self.fp = _grown(scn.footprint, margin)
         self.rect = self.fp.shape == cn.Footprint.Shape.RECTANGLE
         self.reach = self.fp.bounding_radius  # [m] the farthest footprint point from the axle
         self.step = step
@@ -943,6 +945,17 @@ class _Certifier:
         return [(round(x, 6), round(y, 6)) for x, y in out]
 
 
+def _grown(fp, margin: float):
+    """`fp` grown by `margin` [m] on every side (a rectangle keeps its square corners, a superset
+    of the points within `margin` of it)."""
+    if margin <= 0:
+        return fp
+    if fp.shape == cn.Footprint.Shape.RECTANGLE:
+        return cn.Footprint.rectangle(length=fp.length + 2 * margin, width=fp.width + 2 * margin,
+                                      offset=fp.offset)
+    return cn.Footprint.circle(fp.radius + margin)
+
+
 def _goal_tolerance(scn) -> float:
     """The Navigator's arrival radius for this scenario [m]."""
     tol = (getattr(scn, "navigator", None) or {}).get("goal_tolerance")
@@ -957,8 +970,16 @@ def _in_arc(angle, arc) -> bool:
     return (angle - lo) % (2 * math.pi) <= hi - lo + 1e-12
 
 
+#: The clearance [m] a certified motion keeps from every obstacle: the footprint search's sweep
+#: margin, the least the Navigator's planners keep (a motion that needs less, such as a jamb
+#: passed at 0.6 mm, exists on paper but not for a chair whose map and pose are off by
+#: centimetres).
+ORACLE_MARGIN = cn.FootprintSearchParams().sweep_margin
+
+
 def check_solvable(scn: Scenario, step: float = 0.1, max_expansions: int = 2500,
-                   resolution: Optional[float] = None) -> OracleResult:
+                   resolution: Optional[float] = None,
+                   margin: float = ORACLE_MARGIN) -> OracleResult:
     """Whether the chair can get from the start pose to the goal in the TRUE world (known and
     unknown obstacles), never reversing: a necessary check, then a sufficient one.
 
@@ -980,7 +1001,8 @@ def check_solvable(scn: Scenario, step: float = 0.1, max_expansions: int = 2500,
     conservative advancement with exact FCL clearances (turning by delta moves no point of the
     footprint further than ``bounding_radius * delta``), every straight drive by one exact FCL
     collision test of the rectangle the footprint sweeps; the world's bounds count as walls.
-    Each step of the certificate is therefore collision-free for the exact footprint, and a
+    The search moves the footprint grown by ``margin`` on every side, so each step of the
+    certificate keeps at least ``margin`` from every obstacle for the exact footprint, and a
     differential drive can execute it within any velocity and acceleration limits (it stops
     before each turn, and never reverses). Failing to find one (the search space is finite and
     capped at ``max_expansions``) proves nothing: a chair that turns while it drives, or stops
@@ -1003,6 +1025,10 @@ def check_solvable(scn: Scenario, step: float = 0.1, max_expansions: int = 2500,
         Cap on the sufficient search's expanded stops.
     resolution
         Cell size of the necessary check [m].
+    margin
+        Clearance [m] the sufficient check's motion keeps from every obstacle (default
+        :data:`ORACLE_MARGIN`, 0.02 m, the Navigator's sweep margin; 0: contact allowed). The
+        necessary check is of the exact footprint, so its proofs hold for every margin.
 
     Returns
     -------
@@ -1035,17 +1061,20 @@ def check_solvable(scn: Scenario, step: float = 0.1, max_expansions: int = 2500,
             False, False,
             f"necessary fails: the footprint's inscribed disc ({body_r:.3g} m) finds no way from"
             f" the start to within {offset:.3g} m of the goal on the true map")
-    cert = _Certifier(scn, step, max_expansions)
+    if not math.isfinite(margin) or margin < 0:
+        raise ValueError(f"margin: must be finite and >= 0 [m], got {margin!r}")
+    cert = _Certifier(scn, step, max_expansions, margin)
     path, expansions = cert.search()
     if path is None:
         return OracleResult(
             True, False,
-            f"undecided: necessary holds (inscribed discs connect); no rotate-and-drive path in "
-            f"{expansions} expansions (step {step:g} m)", None, expansions)
+            f"undecided: necessary holds (inscribed discs connect); no rotate-and-drive path "
+            f"keeping {margin:g} m clear in {expansions} expansions (step {step:g} m)", None,
+            expansions)
     return OracleResult(
         True, True,
-        f"sufficient: a rotate-and-drive path of {len(path) - 1} straight drives "
-        f"({expansions} expansions, {cert.calls} FCL queries); necessary holds", path, expansions)
+        f"sufficient: a rotate-and-drive path of {len(path) - 1} straight drives keeping "
+        f"{margin:g} m clear ({expansions} expansions, {cert.calls} FCL queries); necessary holds", path, expansions)
 
 
 def solvable(scn: Scenario, **kwargs: Any) -> Tuple[bool, str]:

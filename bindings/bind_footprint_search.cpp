@@ -43,6 +43,10 @@ struct FieldList<FootprintSearchParams> {
         desc("window", &P::window, "side of the square search box about start and goal [m]"),
         desc("sweep_margin", &P::sweep_margin,
              "clearance kept around the footprint so swept motions are proved free [m]"),
+        desc("escape_margin", &P::escape_margin,
+             "the sweep margin near a start already closer than sweep_margin to an obstacle [m]"),
+        desc("escape_distance", &P::escape_distance,
+             "motions starting this close to such a start use escape_margin [m]"),
         desc("heuristic_weight", &P::heuristic_weight, "f = g + weight * h (>= 1)"),
         desc("shot_interval", &P::shot_interval,
              "try pivot-and-drive-to-the-goal every this many expansions (0: off)"));

@@ -104,6 +104,12 @@ void FootprintSearchParams::validate() const {
   require_non_negative(goal_tolerance, "goal_tolerance");
   require_positive(window, "window");
   require_positive(sweep_margin, "sweep_margin");
+  require_positive(escape_margin, "escape_margin");
+  if (escape_margin > sweep_margin) {
+    throw InvalidArgument("escape_margin must be at most sweep_margin (" +
+                          format_number(sweep_margin) + "), got " + format_number(escape_margin));
+  }
+  require_non_negative(escape_distance, "escape_distance");
   require_finite(heuristic_weight, "heuristic_weight");
   if (heuristic_weight < 1.0) {
     throw InvalidArgument("heuristic_weight must be at least 1, got " +
@@ -400,9 +406,8 @@ void FootprintSearch::compute_distance_field() {
   }
 }
 
-FootprintSearch::Primitive FootprintSearch::make_primitive(int dk, double length,
-                                                           double cost) const {
-  const double m = params_.sweep_margin;
+FootprintSearch::Primitive FootprintSearch::make_primitive(int dk, double length, double cost,
+                                                           double m) const {
   double rho;  // bounding radius of the grown footprint about the axle
   if (footprint_.shape() == Footprint::Shape::Circle) {
     rho = footprint_.radius() + m;
@@ -421,6 +426,7 @@ FootprintSearch::Primitive FootprintSearch::make_primitive(int dk, double length
   p.cost = cost;
   p.length = length;
   p.samples = n;
+  p.margin = m;
   p.world.resize(static_cast<std::size_t>(params_.headings) * n);
   for (int i = 1; i <= n; ++i) {
     const double t = double(i) / n;
@@ -458,20 +464,22 @@ FootprintSearch::Primitive FootprintSearch::make_primitive(int dk, double length
 
 void FootprintSearch::build_primitives() {
   step_ = params_.step > 0.0 ? params_.step : kSqrt2 * lres_;
-  primitives_.clear();
-  primitives_.push_back(make_primitive(0, step_, step_));
-  for (int n = 1; n <= params_.max_arc_bins; ++n) {
-    const double radius = step_ / (n * bin_);
-    if (radius < params_.min_turning_radius) break;
-    const double cost = step_ * (1.0 + params_.turn_cost);
-    primitives_.push_back(make_primitive(n, step_, cost));
-    primitives_.push_back(make_primitive(-n, step_, cost));
-  }
-  pivots_.clear();
-  pivots_.push_back(make_primitive(1, 0.0, params_.pivot_cost));
-  pivots_.push_back(make_primitive(-1, 0.0, params_.pivot_cost));
-  primitives_.push_back(pivots_[0]);
-  primitives_.push_back(pivots_[1]);
+  auto build = [&](double m, std::vector<Primitive>& out) {
+    out.clear();
+    out.push_back(make_primitive(0, step_, step_, m));
+    for (int n = 1; n <= params_.max_arc_bins; ++n) {
+      const double radius = step_ / (n * bin_);
+      if (radius < params_.min_turning_radius) break;
+      const double cost = step_ * (1.0 + params_.turn_cost);
+      out.push_back(make_primitive(n, step_, cost, m));
+      out.push_back(make_primitive(-n, step_, cost, m));
+    }
+    out.push_back(make_primitive(1, 0.0, params_.pivot_cost, m));
+    out.push_back(make_primitive(-1, 0.0, params_.pivot_cost, m));
+  };
+  build(params_.sweep_margin, primitives_);
+  pivots_.assign(primitives_.end() - 2, primitives_.end());
+  build(params_.escape_margin, escape_primitives_);
 }
 
 void FootprintSearch::set_grid(const OccupancyGrid& obstacles) {
@@ -555,7 +563,7 @@ void FootprintSearch::update_cells(const std::vector<Cell>& cells) {
 bool FootprintSearch::sweep_free(double x, double y, int k, const Primitive& p) const {
   const Sample* s = &p.world[static_cast<std::size_t>(k) * p.samples];
   for (int i = 0; i < p.samples; ++i) {
-    if (hits(x + s[i].dx, y + s[i].dy, s[i].c, s[i].s, params_.sweep_margin)) return false;
+    if (hits(x + s[i].dx, y + s[i].dy, s[i].c, s[i].s, p.margin)) return false;
   }
   return true;
 }
@@ -749,6 +757,11 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
     std::push_heap(heap_.begin(), heap_.end(), heap_less);
   };
 
+  // A start already within the sweep margin of an obstacle escapes at escape_margin.
+  const bool tight =
+      hits(start.x, start.y, std::cos(start.theta), std::sin(start.theta), params_.sweep_margin);
+  const double root_margin = tight ? params_.escape_margin : params_.sweep_margin;
+  const double escape2 = params_.escape_distance * params_.escape_distance;
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
   {
     const double th = wrap_angle(start.theta);
@@ -758,19 +771,23 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
       const int k = ((kk % n) + n) % n;
       const double turn = std::remainder(k * bin_ - th, 2.0 * kPi);
       // Check the pivot from the start heading to bin k with the same spacing as a pivot step.
+      const Primitive& pivot = tight ? escape_primitives_.back() : pivots_[0];
       const int parts =
-          std::max(1, static_cast<int>(std::ceil(std::abs(turn) / bin_ * pivots_[0].samples)));
+          std::max(1, static_cast<int>(std::ceil(std::abs(turn) / bin_ * pivot.samples)));
       bool ok = true;
       for (int i = 0; i <= parts && ok; ++i) {
         const double a = th + turn * i / parts;
-        ok = !hits(start.x, start.y, std::cos(a), std::sin(a), params_.sweep_margin);
+        ok = !hits(start.x, start.y, std::cos(a), std::sin(a), root_margin);
       }
       if (!ok) continue;
       push(start.x, start.y, k, params_.pivot_cost * std::abs(turn) / bin_, -1);
     }
   }
   if (heap_.empty()) {
-    return finish("start pose has no free motion: obstacles within sweep_margin of the footprint");
+    return finish(tight ? "start pose has no free motion: obstacles within escape_margin of the "
+                          "footprint"
+                        : "start pose has no free motion: obstacles within sweep_margin of the "
+                          "footprint");
   }
 
   std::int32_t goal_node = -1;
@@ -799,7 +816,10 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
       out.reason = "expansion cap " + std::to_string(params_.max_expansions) + " reached";
       return finish(nullptr);
     }
-    for (const Primitive& p : primitives_) {
+    const bool escaping =
+        tight &&
+        (cur.x - start.x) * (cur.x - start.x) + (cur.y - start.y) * (cur.y - start.y) <= escape2;
+    for (const Primitive& p : escaping ? escape_primitives_ : primitives_) {
       const Sample& e = p.world[static_cast<std::size_t>(cur.bin) * p.samples + p.samples - 1];
       const double nx = cur.x + e.dx, ny = cur.y + e.dy;
       const int nk = ((cur.bin + p.dk) % n + n) % n;

@@ -3284,7 +3284,7 @@ class FootprintSearchParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, clearance_cost, clearance_ref, soft_margin, soft_cost, collision_subdivision, goal_tolerance, window, sweep_margin, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): headings, max_expansions, step, min_turning_radius, max_arc_bins, turn_cost, pivot_cost, clearance_cost, clearance_ref, soft_margin, soft_cost, collision_subdivision, goal_tolerance, window, sweep_margin, escape_margin, escape_distance, heuristic_weight, shot_interval. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -3321,6 +3321,22 @@ class FootprintSearchParams:
         """
     @collision_subdivision.setter
     def collision_subdivision(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def escape_distance(self) -> float:
+        """
+        motions starting this close to such a start use escape_margin [m]
+        """
+    @escape_distance.setter
+    def escape_distance(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def escape_margin(self) -> float:
+        """
+        the sweep margin near a start already closer than sweep_margin to an obstacle [m]
+        """
+    @escape_margin.setter
+    def escape_margin(self, arg1: typing.Any) -> None:
         ...
     @property
     def goal_tolerance(self) -> float:

@@ -405,6 +405,51 @@ TEST(FootprintSearch, TheClearanceCostKeepsThePathOffTheWall) {
   EXPECT_GT(kept_off, 0.5 + 0.35 + 0.3 - 0.1);
 }
 
+TEST(FootprintSearch, AStartWithinTheSweepMarginEscapesAtTheEscapeMargin) {
+  // A 0.1 m post 1 cm beside the chair's front left corner, as the safety stop leaves a chair by
+  // a jamb: at the sweep margin no motion from there is provably free, but turning right on the
+  // spot takes the corner away from the post.
+  OccupancyGrid g = carve(8.0, 4.0, 0.05, {{0.5, 7.5, 0.5, 3.5}});
+  for (int r : {34, 35}) {
+    for (int c : {38, 39}) g.set_blocked({r, c}, true);  // x 1.9..2.0, y 1.7..1.8
+  }
+  const Footprint fp = Footprint::rectangle();
+  const Pose2 start(1.5, 1.7 - 0.35 - 0.01, 0.0);
+  const Vec2 goal(6.5, 1.0);
+  FootprintSearchParams off;
+  off.escape_margin = off.sweep_margin;
+  FootprintSearch stuck(fp, off);
+  stuck.set_grid(g);
+  ASSERT_FALSE(stuck.collides(start));
+  ASSERT_TRUE(stuck.collides(start, off.sweep_margin));
+  const FootprintPath none = stuck.plan(start, goal);
+  EXPECT_FALSE(none.found);
+  EXPECT_EQ(none.reason.rfind("start pose has no free motion", 0) == 0 ||
+                none.reason == "exhausted: no way through",
+            true)
+      << none.reason;
+
+  FootprintSearch search(fp);
+  search.set_grid(g);
+  const FootprintPath path = search.plan(start, goal);
+  ASSERT_TRUE(path.found) << path.reason;
+  expect_path_free(fp, g, path);
+  // Beyond the escape distance the sweep margin holds again.
+  const double reach = search.params().escape_distance + search.params().step + 0.1;
+  for (const Pose2& q : path.poses) {
+    if ((q.position() - start.position()).norm() > reach) {
+      EXPECT_FALSE(search.collides(q, search.params().sweep_margin))
+          << "(" << q.x << ", " << q.y << ", " << q.theta << ")";
+    }
+  }
+  // A start with room plans as before: the escape changes nothing there.
+  const Pose2 roomy(1.5, 1.3, 0.0);
+  const FootprintPath a = stuck.plan(roomy, goal), b = search.plan(roomy, goal);
+  ASSERT_TRUE(a.found && b.found);
+  ASSERT_EQ(a.poses.size(), b.poses.size());
+  for (std::size_t i = 0; i < a.poses.size(); ++i) EXPECT_EQ(a.poses[i].x, b.poses[i].x);
+}
+
 TEST(FootprintSearch, SamePlanTwiceGivesTheSamePath) {
   const OccupancyGrid g = door_world();
   FootprintSearch search(Footprint::rectangle());
@@ -596,6 +641,10 @@ TEST(FootprintSearch, BadParamsNameTheField) {
                      "window must be positive, got 0");
   expect_throws_with([&] { with([](auto& p) { p.sweep_margin = 0; }).validate(); },
                      "sweep_margin must be positive, got 0");
+  expect_throws_with([&] { with([](auto& p) { p.escape_margin = 0.03; }).validate(); },
+                     "escape_margin must be at most sweep_margin (0.02), got 0.03");
+  expect_throws_with([&] { with([](auto& p) { p.escape_distance = NAN; }).validate(); },
+                     "escape_distance must be finite, got nan");
   expect_throws_with([&] { with([](auto& p) { p.max_expansions = 0; }).validate(); },
                      "max_expansions must be in [1, 2147483647], got 0");
   expect_throws_with([&] { with([](auto& p) { p.collision_subdivision = 0; }).validate(); },

@@ -48,6 +48,13 @@ struct FootprintSearchParams {
   /// [m] extra clearance the search keeps around the footprint, so that checking poses a little
   /// apart along a motion proves the whole swept motion free (see plan()). Must be positive.
   double sweep_margin{0.02};
+  /// Getting out of a tight spot: when the start pose is itself closer than sweep_margin to a
+  /// blocked cell (a chair that the safety stop halted by a jamb), motions that begin within
+  /// escape_distance [m] of the start are checked at escape_margin [m] instead, their poses
+  /// spaced to match, so the search can plan the chair out where it stands; elsewhere the sweep
+  /// margin holds. 0 < escape_margin <= sweep_margin (equal: off).
+  double escape_margin{0.005};
+  double escape_distance{0.3};
   /// f = g + weight * h: 1 is plain A* (least cost, slow: the 2-D heuristic knows nothing of
   /// turning); the default 1.3 expands about 20 times fewer nodes for paths a few % longer.
   double heuristic_weight{1.3};
@@ -92,7 +99,8 @@ struct FootprintPath {
 /// extent in each cell row against per-row counts of blocked cells) behind a Euclidean distance
 /// transform that accepts or rejects most poses at once. Along a motion the search checks the
 /// footprint grown by `sweep_margin` at poses close enough that no point of the chair moves more
-/// than 2 * sweep_margin between two of them, which proves every intermediate pose free.
+/// than 2 * sweep_margin between two of them, which proves every intermediate pose free (near a
+/// start that is already within sweep_margin of an obstacle, escape_margin takes its place).
 ///
 /// The heuristic is a 2-D Dijkstra from the goal region over the window's cells whose centre fits
 /// the footprint at some heading bin (fits_some_heading, computed lazily and cached), or the
@@ -153,6 +161,7 @@ class FootprintSearch {
     double cost{0.0};
     double length{0.0};  // [m], 0 for a pivot
     int samples{0};
+    double margin{0.0};         // [m] the sweep margin its samples are spaced for
     std::vector<Sample> world;  // [k * samples + i], the last one is the end pose
   };
   struct Node {
@@ -183,7 +192,7 @@ class FootprintSearch {
   double clearance_penalty(double x, double y, int k, double length) const;
   bool blocked_in_row(int row, int c0, int c1) const;
   bool sweep_free(double x, double y, int k, const Primitive& p) const;
-  Primitive make_primitive(int dk, double length, double cost) const;
+  Primitive make_primitive(int dk, double length, double cost, double margin) const;
   bool try_shot(const Node& from, const Vec2& goal, double& cost) const;
 
   Footprint footprint_;
@@ -195,7 +204,8 @@ class FootprintSearch {
   std::vector<double> cos_;    // per heading bin
   std::vector<double> sin_;
   std::vector<Primitive> primitives_;
-  std::vector<Primitive> pivots_;  // [0]: +1 bin, [1]: -1 bin (also in primitives_)
+  std::vector<Primitive> pivots_;             // [0]: +1 bin, [1]: -1 bin (also in primitives_)
+  std::vector<Primitive> escape_primitives_;  // primitives_ at escape_margin
 
   bool has_grid_{false};
   OccupancyGrid grid_{1, 1};

@@ -198,6 +198,23 @@ def test_oracle_gap_wider_than_the_chair_is_solvable():
         assert reason.startswith("sufficient")
 
 
+def test_oracle_keeps_its_margin_from_every_obstacle():
+    # The 0.7 m chair through gaps of 0.72 and 0.745 m: 1 cm a side is contact-free but closer
+    # than the 2 cm margin, 2.25 cm a side keeps it.
+    assert W.ORACLE_MARGIN == cn.FootprintSearchParams().sweep_margin == 0.02
+    tight, roomy = _wall_with_gap(0.72), _wall_with_gap(0.745)
+    assert W.check_solvable(tight, margin=0.0).sufficient
+    r = W.check_solvable(tight)
+    assert r.necessary and not r.sufficient
+    assert "keeping 0.02 m clear" in r.reason
+    r = W.check_solvable(roomy)
+    assert r.sufficient, r.reason
+    _check_certificate(roomy, r.path, margin=0.02)
+    for bad in (-0.01, float("nan"), float("inf")):
+        with pytest.raises(ValueError, match="margin"):
+            W.check_solvable(roomy, margin=bad)
+
+
 def test_oracle_no_gap_is_unsolvable():
     r = W.check_solvable(_wall_with_gap(0.0))
     assert not r.necessary
@@ -208,12 +225,14 @@ def test_oracle_certificate_is_collision_free_by_independent_sampling():
     for scn in [_wall_with_gap(0.8)] + worlds:
         r = W.check_solvable(scn)
         assert r.sufficient, r.reason
-        _check_certificate(scn, r.path)
+        _check_certificate(scn, r.path, margin=W.ORACLE_MARGIN)
 
 
-def _check_certificate(scn, path):
-    """Drive the certificate at 1 cm and turn at 0.25 degree steps: no contact anywhere."""
+def _check_certificate(scn, path, margin=0.0):
+    """Drive the certificate at 1 cm and turn at 0.25 degree steps: no contact anywhere, and at
+    least `margin` [m] of clearance."""
     world, fp = scn.world, scn.footprint
+    low = margin - 1e-6 if margin > 0 else 0.0
     heading = scn.start.theta
     pts = [np.array(p) for p in path]
     for a, b in zip(pts[:-1], pts[1:]):
@@ -223,11 +242,11 @@ def _check_certificate(scn, path):
         turns = []
         for sweep in (delta, delta - math.copysign(2 * math.pi, delta) if delta else 0.0):
             angles = heading + np.linspace(0.0, sweep, int(abs(sweep) / math.radians(0.25)) + 2)
-            turns.append(all(world.clearance(fp, cn.Pose2(a[0], a[1], t)) > 0 for t in angles))
+            turns.append(all(world.clearance(fp, cn.Pose2(a[0], a[1], t)) > low for t in angles))
         assert any(turns), f"the turn at {a} from {heading:.3f} to {phi:.3f} collides"
         for s in np.linspace(0.0, 1.0, int(np.linalg.norm(d) / 0.01) + 2):
             q = a + s * d
-            assert world.clearance(fp, cn.Pose2(q[0], q[1], phi)) > 0
+            assert world.clearance(fp, cn.Pose2(q[0], q[1], phi)) > low
         heading = phi
     assert np.hypot(*(pts[-1] - np.array(scn.goal))) <= cn.NavigatorParams().goal_tolerance
 

@@ -231,6 +231,8 @@ struct FieldList<NavigatorParams> {
              "footprint-aware Hybrid-A* through the D* Lite path ahead; blocks gaps too narrow"),
         desc("follow_refined_path", &N::follow_refined_path,
              "steer to a carrot on the refined path instead of the way-points"),
+        desc("refine_divergence", &N::refine_divergence,
+             "follow the refined path where it strays this far from D* Lite's [m] (inf: never)"),
         desc("refine_horizon", &N::refine_horizon, "refine this much of the path ahead [m]"),
         desc("refine_subdivision", &N::refine_subdivision,
              "the footprint search's collision raster is this many times finer per axis "

@@ -86,6 +86,10 @@ void NavigatorParams::validate() const {
   TrackerParams{tight_speed}.validate();
   require_positive(tight_acceleration, "tight_acceleration");
   require_non_negative(tight_heading_lead, "tight_heading_lead");
+  if (!(refine_divergence > 0.0)) {  // NaN too; infinity is allowed (never)
+    throw InvalidArgument("refine_divergence must be positive, got " +
+                          format_number(refine_divergence));
+  }
   smoother.validate();
 }
 
@@ -203,6 +207,7 @@ struct NavigatorCore::Impl {
     const bool found = global.replan(pose, t);
     planner->reset();
     footprint_only = false;
+    diverged = false;
     if (!found) no_grid_path("the perceived map from " + where());
     recovery.rebase(remaining());
   }
@@ -310,10 +315,14 @@ struct NavigatorCore::Impl {
     recovery.rebase(remaining());
   }
   void search_ahead() {
+    diverged = false;
     std::vector<Cell> ahead;
     for (int round = 0; round < 3; ++round) {
       const std::vector<Vec2> pts = path_ahead(ahead);
-      if (refined.refine(pose, pts, goal)) return;
+      if (refined.refine(pose, pts, goal)) {
+        diverged = strays_from(refined.poses(), pts, params.refine_divergence);
+        return;
+      }
       if (refined.last().reason.rfind("exhausted", 0) != 0) return;
       const std::vector<Cell> blocked = refined.impassable(ahead);
       if (blocked.empty()) {
@@ -335,6 +344,29 @@ struct NavigatorCore::Impl {
   }
 
   std::size_t impassable_cells{0};
+  // The refined path leaves the D* Lite path by more than refine_divergence somewhere: the
+  // search found D* Lite's way closed to the outline (a door the chair cannot turn into from
+  // here, say) and went another, so the local planner follows the refined path.
+  bool diverged{false};
+
+  // Whether some pose of `poses` lies farther than `limit` [m] from the polyline `line`.
+  static bool strays_from(const std::vector<Pose2>& poses, const std::vector<Vec2>& line,
+                          double limit) {
+    if (!std::isfinite(limit) || line.empty()) return false;
+    const double limit2 = limit * limit;
+    for (const Pose2& q : poses) {
+      const Vec2 p = q.position();
+      double best = (p - line.front()).squaredNorm();
+      for (std::size_t j = 1; j < line.size() && best > limit2; ++j) {
+        const Vec2 a = line[j - 1], ab = line[j] - a;
+        const double len2 = ab.squaredNorm();
+        const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+        best = std::min(best, (p - (a + u * ab)).squaredNorm());
+      }
+      if (best > limit2) return true;
+    }
+    return false;
+  }
 
   // Fold a scan taken at the current pose into the map and the plan; returns the time spent [s].
   double sense(const Scan& scan) {
@@ -542,7 +574,7 @@ struct NavigatorCore::Impl {
     if (params.track_tight && !tight) {
       tight = std::isfinite(refined.reference(pose, 1.0).pivot_distance);
     }
-    if (!tight && !params.follow_refined_path && !footprint_only) return out;
+    if (!tight && !params.follow_refined_path && !footprint_only && !diverged) return out;
     for (int attempt = 0; attempt < 2; ++attempt) {
       if (attempt > 0) refined.locate(pose);  // a new path
       out.ref = refined.reference(pose, tight ? tracker.lookahead : refined.params().lookahead);

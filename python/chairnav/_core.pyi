@@ -2632,7 +2632,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_heading_lead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_heading_lead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2805,6 +2805,14 @@ class NavigatorParams:
         """
     @recovery_wait.setter
     def recovery_wait(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def refine_divergence(self) -> float:
+        """
+        follow the refined path where it strays this far from D* Lite's [m] (inf: never)
+        """
+    @refine_divergence.setter
+    def refine_divergence(self, arg1: typing.Any) -> None:
         ...
     @property
     def refine_horizon(self) -> float:

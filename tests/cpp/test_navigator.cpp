@@ -246,6 +246,14 @@ TEST(Navigator, RejectsStartOrGoalInsideObstaclesOrOutsideTheBounds) {
         make(w, Pose2(-4, -4, 0), {4, 4}, std::make_unique<StillPlanner>(), sensor(), bad);
       },
       "dt must be positive, got 0");
+  for (double d : {0.0, -1.0, std::nan("")}) {
+    NavigatorParams p = nav_params();
+    p.refine_divergence = d;
+    expect_throw_message([&] { p.validate(); }, "refine_divergence must be positive, got ");
+  }
+  NavigatorParams never = nav_params();
+  never.refine_divergence = std::numeric_limits<double>::infinity();
+  never.validate();
 }
 
 TEST(Navigator, GoalWalledInOnTheMapGivesNoPathAtOnce) {

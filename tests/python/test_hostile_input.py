@@ -321,6 +321,7 @@ NAVIGATOR_VALUES = {
     "cost_radius": 0.5,
     "refine_path": False,
     "follow_refined_path": True,
+    "refine_divergence": 0.7,
     "refine_horizon": 5.0,
     "refine_subdivision": 3,
     "lookahead": 1.2,

@@ -1,6 +1,8 @@
 """Never stuck without a word: the progress checker, the recoveries (re-plan, pivot, slow checked
 reverse, wait) and honest outcomes (issue 11, items 4 and 5)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -43,6 +45,26 @@ def test_the_tracker_turns_the_chair_to_the_paths_heading_in_a_door():
     axle_only = cn.simulate(scn, planner="pso", seed=0, start=start, tight_heading_lead=0.0)
     assert axle_only.status == "stuck"
     assert axle_only.clearance.min() < 0.01  # held against the jamb
+
+
+def test_where_the_refined_path_leaves_dstars_the_chair_follows_it():
+    # The small house's west room: D* Lite's way south is a 0.9 m opening the chair cannot turn
+    # into from where it stands; the footprint search goes east round it instead. Driving D*
+    # Lite's way-points, the chair turns at the opening until the recoveries get it out;
+    # following the refined path where it strays more than refine_divergence from D* Lite's, it
+    # drives the way the search found.
+    base = cn.load_scenario("small-house")
+    scn = dataclasses.replace(base, world=base.world.filtered(known_only=True),
+                              start=cn.Pose2(-8.32, -0.12, -1.27), goal=(-3.54, -4.50))
+    run = cn.simulate(scn, planner="pso", seed=0, max_time=120)
+    assert run.status == "reached", run.reason
+    assert run.metrics["recoveries"] == 0
+    assert run.clearance.min() > 0.0
+    waypoints = cn.simulate(scn, planner="pso", seed=0, max_time=120,
+                            refine_divergence=float("inf"))
+    assert waypoints.metrics["recoveries"] > 0
+    assert waypoints.status != "reached" or waypoints.metrics["duration"] > 2 * run.metrics[
+        "duration"]
 
 
 def test_a_cornered_chair_ends_stuck_with_a_reason_not_a_silent_timeout(cornered):

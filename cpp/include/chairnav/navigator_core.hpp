@@ -102,6 +102,12 @@ struct NavigatorParams {
   /// fine_grid_resolution.
   bool refine_path{true};
   bool follow_refined_path{false};
+  /// Where the refined path strays farther than this [m] from the D* Lite path it refines (the
+  /// search found D* Lite's way closed to the chair's outline, such as a door it cannot turn
+  /// into from where it comes, and took another to the same point), the local planner follows
+  /// the refined path until the next refinement, as with follow_refined_path; else it would
+  /// drive D* Lite's way into the door and stall there. Infinity: never.
+  double refine_divergence{1.0};
   double refine_horizon{7.0};        ///< [m]
   double lookahead{0.8};             ///< [m]
   double fine_grid_resolution{0.1};  ///< [m/cell] costs and refinement only on grids this fine

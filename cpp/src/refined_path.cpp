@@ -160,6 +160,8 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
     }
   }
   valid_ = last_.found;
+  failed_ = !valid_;
+  if (failed_) failed_at_ = pose;
   near_ = 0;
   along_.assign(last_.poses.size(), 0.0);
   turned_.assign(last_.poses.size(), 0.0);
@@ -338,8 +340,13 @@ bool RefinedPath::pivot_free(const Pose2& pose, double turn) const {
 }
 
 bool RefinedPath::needs_refresh(const Pose2& pose, double off_path) const {
+  if (!valid_) {
+    // A search that failed is tried again once the chair has moved on from where it failed
+    // (the local planner may have straightened it in a gap that was too tight to turn in).
+    return failed_ && ((pose.position() - failed_at_.position()).norm() >= kRetryDistance ||
+                       std::abs(angle_difference(pose.theta, failed_at_.theta)) >= kRetryTurn);
+  }
   // A valid path is active and has at least its start pose.
-  if (!valid_) return false;
   const auto& poses = last_.poses;
   if ((poses[near_].position() - pose.position()).norm() > off_path) return true;
   return !ends_at_goal_ && along_.back() - along_[near_] < 0.4 * params_.horizon;

@@ -85,6 +85,31 @@ TEST(RefinedPath, AWideGapIsNotImpassableAndTheRefinedPathIsCollisionFree) {
   EXPECT_LT((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(), 0.4 + 1e-9);
 }
 
+TEST(RefinedPath, AFailedSearchIsTriedAgainOnceTheChairHasMovedOn) {
+  // Nose 3 cm from the room's east wall: the chair can neither drive on nor pivot, so a search
+  // back west fails. It is not repeated where it failed, only once the chair has moved
+  // kRetryDistance or turned kRetryTurn from there.
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  const Pose2 cornered(5.95 - 0.85 - 0.03, 1.5, 0.0);
+  const std::vector<Vec2> back = {cornered.position(), {3.5, 1.5}};
+  ASSERT_FALSE(refined.refine(cornered, back, {3.5, 1.5})) << "the search found a way out";
+  EXPECT_FALSE(refined.needs_refresh(cornered));
+  const double d = RefinedPath::kRetryDistance, a = RefinedPath::kRetryTurn;
+  EXPECT_FALSE(refined.needs_refresh({cornered.x - 0.9 * d, cornered.y, cornered.theta}));
+  EXPECT_TRUE(refined.needs_refresh({cornered.x - 1.1 * d, cornered.y, cornered.theta}));
+  EXPECT_FALSE(refined.needs_refresh({cornered.x, cornered.y, 0.9 * a}));
+  EXPECT_TRUE(refined.needs_refresh({cornered.x, cornered.y, -1.1 * a}));
+  // Backed off 0.5 m it can turn round: the retry succeeds, and a valid path is not retried.
+  const Pose2 backed(cornered.x - 0.5, 1.5, 0.0);
+  ASSERT_TRUE(refined.refine(backed, {backed.position(), {3.5, 1.5}}, {3.5, 1.5}))
+      << refined.last().reason;
+  EXPECT_FALSE(refined.needs_refresh(backed));
+  // A path merely invalidated (not a failed search) waits for its owner to search again.
+  refined.invalidate();
+  EXPECT_FALSE(refined.needs_refresh({backed.x - 1.0, 1.5, 0.0}));
+}
+
 // The wall of wall_with_gap as obstacles: open in y in (1.11, 1.89), a 0.78 m gap that the
 // 0.05 m raster closes to 0.70 m (its edges lie just past cell edges) and 0.025 m to 0.75 m.
 World gap_world() {

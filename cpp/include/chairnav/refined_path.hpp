@@ -131,8 +131,11 @@ class RefinedPath {
   /// the footprint grown by the sweep margin).
   bool pivot_free(const Pose2& pose, double turn) const;
   /// The path should be searched again: the chair is near its end (and its end is not the goal)
-  /// or has left it by more than `off_path` [m].
+  /// or has left it by more than `off_path` [m]; or the last search failed and the chair has
+  /// since moved kRetryDistance or turned kRetryTurn from where it was then.
   bool needs_refresh(const Pose2& pose, double off_path = 0.4) const;
+  static constexpr double kRetryDistance = 0.25;  ///< [m]
+  static constexpr double kRetryTurn = 0.25;      ///< [rad]
   void invalidate() { valid_ = false; }
 
  private:
@@ -141,6 +144,8 @@ class RefinedPath {
   RefinementParams params_;
   bool active_{false};
   bool valid_{false};
+  bool failed_{false};  // the last search found no path
+  Pose2 failed_at_{};   // where the chair was then
   bool ends_at_goal_{false};
   Vec2 goal_{0.0, 0.0};
   FootprintSearch search_;

@@ -91,6 +91,8 @@ struct FieldList<PsoParams> {
             desc("comfort_max_dw", &P::comfort_max_dw, "[rad/s per step] (inf: off)"),
             desc("max_lateral_acceleration", &P::max_lateral_acceleration,
                  "lateral comfort cap |v w| [m/s^2], a penalty beyond it (inf: off)"),
+            desc("speed_margin", &P::speed_margin,
+                 "the hard margin grows by this times the speed [s] (0: fixed safety_margin)"),
             desc("change_weight_v", &P::change_weight_v,
                  "command-change penalty on (v - v_last)^2 [1/(m/s)^2] (0: off)"),
             desc("change_weight_w", &P::change_weight_w,

@@ -34,6 +34,7 @@ PsoParams PsoParams::paper() {
   p.comfort_max_dv = kInf;
   p.comfort_max_dw = kInf;
   p.max_lateral_acceleration = kInf;
+  p.speed_margin = 0.0;
   p.change_weight_v = 0.0;
   p.change_weight_w = 0.0;
   return p;
@@ -68,6 +69,7 @@ void PsoParams::validate() const {
   detail::require_positive_or_inf(comfort_max_dv, "comfort_max_dv");
   detail::require_positive_or_inf(comfort_max_dw, "comfort_max_dw");
   detail::require_positive_or_inf(max_lateral_acceleration, "max_lateral_acceleration");
+  require_non_negative(speed_margin, "speed_margin");
 }
 
 PsoPlanner::PsoPlanner(const PsoParams& params, const Footprint& footprint)
@@ -100,8 +102,8 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   const Footprint& fp = clearance_.footprint();
   const double T = prediction_time();
   const double v_reach = std::max(window_.v_max, hard.v_max);
-  const double reach =
-      v_reach * T + fp.bounding_radius() + params_.influence_distance + params_.safety_margin;
+  const double reach = v_reach * T + fp.bounding_radius() + params_.influence_distance +
+                       params_.safety_margin + params_.speed_margin * v_reach;
   const Aabb2 region = square_region(pose_.position(), reach);
   // How far a footprint point can move within the horizon for a command of either window:
   // the reference point by at most v T (Euler steps or the arc's chord), a body point at b
@@ -172,7 +174,12 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   // distance matter when the term is saturated.
   const bool saturated = std::isfinite(params_.influence_distance);
   c.clearance = clearance_at(c.predicted, saturated ? params_.influence_distance : kInf);
-  if (c.clearance <= margin_) {
+  const double margin =
+      params_.speed_margin > 0.0
+          ? detail::effective_margin(params_.safety_margin + params_.speed_margin * std::abs(v),
+                                     start_clearance_)
+          : margin_;
+  if (c.clearance <= margin) {
     c.collision = true;
     c.fitness = kInf;
     return c;
@@ -191,15 +198,15 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   // cap is at least the cap.
   const double rate = clearance_.sweep_rate(v, w);
   const double end = std::isinf(c.clearance) ? params_.influence_distance : c.clearance;
-  const double free_after = rate > 0.0 ? T - (end - margin_) / rate : 0.0;
+  const double free_after = rate > 0.0 ? T - (end - margin) / rate : 0.0;
   if (free_after > 0.0) {
     // Any contact will do (its time does not matter here). Between checked poses the clearance
     // may dip to half the margin (never to contact); the pose reached after one period, where
     // the next step starts, is always checked, so it keeps the full margin.
     const ArcCheck arc =
         clearance_.check_arc(pose_, v, w, T,
-                             {margin_, start_clearance_, free_after, kArcQueryBudget, 0.0, false,
-                              params_.dt, 0.5 * margin_});
+                             {margin, start_clearance_, free_after, kArcQueryBudget, 0.0, false,
+                              params_.dt, 0.5 * margin});
     if (arc.collision) {
       c.collision = true;
       c.fitness = kInf;

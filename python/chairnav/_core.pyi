@@ -1151,7 +1151,7 @@ class PsoParams(PlannerParamsBase):
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, particles, iterations, variant, inertia, cognitive, social, max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed, alpha1, alpha2, alpha3, horizon_steps, integration, check_arc, influence_distance, bearing_weight, warm_start, brake_candidate, comfort_max_dv, comfort_max_dw, max_lateral_acceleration, change_weight_v, change_weight_w, safety_margin, clearance_backend. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, particles, iterations, variant, inertia, cognitive, social, max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed, alpha1, alpha2, alpha3, horizon_steps, integration, check_arc, influence_distance, bearing_weight, warm_start, brake_candidate, comfort_max_dv, comfort_max_dw, max_lateral_acceleration, speed_margin, change_weight_v, change_weight_w, safety_margin, clearance_backend. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -1380,6 +1380,14 @@ class PsoParams(PlannerParamsBase):
         """
     @social.setter
     def social(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def speed_margin(self) -> float:
+        """
+        the hard margin grows by this times the speed [s] (0: fixed safety_margin)
+        """
+    @speed_margin.setter
+    def speed_margin(self, arg1: typing.Any) -> None:
         ...
     @property
     def swarm(self) -> PsoOptions:

@@ -559,9 +559,9 @@ def _notes(results) -> List[str]:
         lo = min(clear, key=lambda c: c[2])
         notes.append(
             f"- The closest approach of an arriving run was "
-            f"{lo[2]:.2f} m ({lo[0]} / {lo[1]}). PSO's library default is a 5 cm hard safety margin "
-            "and a weak clearance weight, so that the chair still fits through 0.9 m doors; the paper "
-            "scenarios' files widen it to 15 cm (`safety_margin`, `alpha3`)."
+            f"{lo[2]:.2f} m ({lo[0]} / {lo[1]}). PSO's hard safety margin grows with speed "
+            "(`speed_margin`: 5 cm at rest, 10 cm at 0.8 m/s), one default for the open rooms "
+            "and the 0.9 m doors; no scenario file sets its own."
         )
     pso = {n: r["pso"] for n, r in results.items() if "pso" in r}
     pso_reached = [n for n, run in pso.items() if run.status == "reached"]

@@ -518,6 +518,34 @@ TEST(PsoPlanner, ControlStepAllocatesNothingAfterWarmUp) {
   }
 }
 
+TEST(PsoPlanner, TheBerthGrowsWithSpeed) {
+  // A wall beside the way ahead, 8 cm from the chair's side once it is alongside (the chair is
+  // 0.7 m wide, its front 0.85 m ahead of the axle): the hard margin at speed v is
+  // 0.05 + speed_margin * v, so at 0.8 m/s (0.10 m) driving on alongside collides, at 0.3 m/s
+  // (0.069 m) it does not, and with speed_margin 0 (the fixed 5 cm) neither does.
+  World w;
+  w.add_box({3.6, 0.35 + 0.08 + 0.5}, {4.8, 1.0});  // x in [1.2, 6], y from 0.43
+  const PlannerState state{Pose2(0, 0, 0), {0.5, 0.0}};
+  PsoParams p;
+  p.comfort_max_dv = kInf;
+  ASSERT_EQ(p.speed_margin, 0.0625);
+  PsoPlanner pso(p, Footprint::rectangle());
+  pso.prepare(state, Vec2(6, 0), w);
+  const PsoCandidate fast = pso.evaluate({0.8, 0.0});
+  EXPECT_TRUE(fast.collision);
+  const PsoCandidate slow = pso.evaluate({0.3, 0.0});
+  EXPECT_FALSE(slow.collision);
+  EXPECT_NEAR(slow.clearance, 0.08, 1e-6);  // alongside the wall at the end of the horizon
+  PsoParams fixed = p;
+  fixed.speed_margin = 0.0;
+  PsoPlanner plain(fixed, Footprint::rectangle());
+  plain.prepare(state, Vec2(6, 0), w);
+  EXPECT_FALSE(plain.evaluate({0.8, 0.0}).collision);
+  EXPECT_EQ(PsoParams::paper().speed_margin, 0.0);
+  fixed.speed_margin = -0.1;
+  expect_throws_with([&] { fixed.validate(); }, "speed_margin must be non-negative, got -0.1");
+}
+
 TEST(PsoPlanner, CommandChangePenaltyIsItsClosedFormAndHoldsTheLastCommand) {
   World w;
   w.add_box({2.0, 0.8}, {0.5, 0.5});

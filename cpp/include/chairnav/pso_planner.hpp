@@ -123,6 +123,16 @@ struct PsoParams : PlannerParamsBase {
   /// not a hard limit: when every command exceeds it (turning fast already), the least does.
   double max_lateral_acceleration{0.5};
   static constexpr double kLateralPenalty = 100.0;  ///< [1 / (m/s^2)]
+  /// The speed plan: a berth that grows with speed [s]. A command of speed v counts as
+  /// colliding when its predicted clearance is at most safety_margin + speed_margin * v (the
+  /// chair already closer: no closer than now), so the swarm keeps wider of obstacles at speed
+  /// (0.10 m at 0.8 m/s) and comes within safety_margin only at walking pace, slowing where a
+  /// passage is narrow. One default for the paper's open rooms and the apartment's 0.9 m doors,
+  /// in place of the 15 cm margin and alpha3 0.3 the paper scenarios' files used to set:
+  /// mixed-400, PSO: 0 gave 391 of 400 arrivals, 0.0625 392, 0.125 392; on the paper scenarios
+  /// 0.125 made paper-case1's path longer than the potential field's and its discomfort 106
+  /// against 58 (benchmarks in the README). 0: the fixed safety_margin (paper()).
+  double speed_margin{0.0625};
   /// Command-change penalty (0 = off): change_weight_v (v - v_last)^2 + change_weight_w
   /// (w - w_last)^2 is added to the fitness, so that among commands of nearly equal Eq. (10)
   /// the swarm keeps the one closest to what the chair is doing, not a new one every step.

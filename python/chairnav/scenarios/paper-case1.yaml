@@ -17,7 +17,3 @@ obstacles:
   - {type: circle, center: [5.0, 4.2], radius: 0.5, known: false}
 start: {x: -7.0, y: -6.0, theta: 0.7854}
 goal: [5.0, 7.0]
-# Open rooms leave space for a wider berth than the library default (5 cm hard margin, alpha3
-# 0.1 m, which the apartment's 0.9 m doors need): 15 cm and a stronger clearance term.
-planners:
-  pso: {alpha3: 0.3, safety_margin: 0.15}

@@ -14,7 +14,3 @@ obstacles:
   - {type: box, center: [1.0, 3.5], size: [0.6, 3.6], known: true}
 start: {x: -6.0, y: 0.0, theta: 0.0}
 goal: [0.0, 7.0]
-# Open rooms leave space for a wider berth than the library default (5 cm hard margin, alpha3
-# 0.1 m, which the apartment's 0.9 m doors need): 15 cm and a stronger clearance term.
-planners:
-  pso: {alpha3: 0.3, safety_margin: 0.15}

@@ -20,7 +20,3 @@ obstacles:
   - {type: circle, center: [0.0, 5.2], radius: 0.7, known: false}
 start: {x: 0.0, y: -6.0, theta: 1.5708}
 goal: [0.0, 7.0]
-# Open rooms leave space for a wider berth than the library default (5 cm hard margin, alpha3
-# 0.1 m, which the apartment's 0.9 m doors need): 15 cm and a stronger clearance term.
-planners:
-  pso: {alpha3: 0.3, safety_margin: 0.15}

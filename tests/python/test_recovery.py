@@ -35,16 +35,20 @@ def test_the_tracker_turns_the_chair_to_the_paths_heading_in_a_door():
     # Dinner table -> sink: the path crosses the bedroom's 0.9 m door at an angle. A pure pursuit
     # of the axle alone (tight_heading_lead 0) enters 0.2 rad steeper than the path, the front
     # corner meets the jamb and the bumper holds the chair there; pursuing a point ahead of the
-    # axle toward the path's own gets it through, never touching.
+    # axle toward the path's own gets it through, never touching, without a recovery.
     scn = cn.load_scenario("apartment", goal="sink")
     (x0, y0), (x1, y1) = scn.places["dinner table"], scn.places["sink"]
     start = cn.Pose2(x0, y0, float(np.arctan2(y1 - y0, x1 - x0)))
     run = cn.simulate(scn, planner="pso", seed=0, start=start)
     assert run.status == "reached", run.reason
     assert run.clearance.min() > 0.0
+    assert run.metrics["recoveries"] == 0 and run.metrics["safety_stops"] == 0
+    # Without the lead the bumper holds the chair against the jamb; since failed searches are
+    # retried as the chair moves, the recoveries get it through in the end.
     axle_only = cn.simulate(scn, planner="pso", seed=0, start=start, tight_heading_lead=0.0)
-    assert axle_only.status == "stuck"
+    assert axle_only.metrics["safety_stops"] > 0 and axle_only.metrics["recoveries"] > 0
     assert axle_only.clearance.min() < 0.01  # held against the jamb
+    assert axle_only.metrics["duration"] > 1.5 * run.metrics["duration"]
 
 
 def test_where_the_refined_path_leaves_dstars_the_chair_follows_it():

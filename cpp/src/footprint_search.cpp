@@ -757,13 +757,15 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
     std::push_heap(heap_.begin(), heap_.end(), heap_less);
   };
 
-  // A start already within the sweep margin of an obstacle escapes at escape_margin.
-  const bool tight =
+  // A start already within the sweep margin of an obstacle escapes at escape_margin: one where
+  // the footprint comes that close, or whose turn to its nearest heading bins does.
+  bool tight =
       hits(start.x, start.y, std::cos(start.theta), std::sin(start.theta), params_.sweep_margin);
-  const double root_margin = tight ? params_.escape_margin : params_.sweep_margin;
   const double escape2 = params_.escape_distance * params_.escape_distance;
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
-  {
+  auto push_roots = [&](bool escaping) {
+    const double margin = escaping ? params_.escape_margin : params_.sweep_margin;
+    const Primitive& pivot = escaping ? escape_primitives_.back() : pivots_[0];
     const double th = wrap_angle(start.theta);
     const double kb = th / bin_;
     const int lo = static_cast<int>(std::floor(kb));
@@ -771,17 +773,21 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
       const int k = ((kk % n) + n) % n;
       const double turn = std::remainder(k * bin_ - th, 2.0 * kPi);
       // Check the pivot from the start heading to bin k with the same spacing as a pivot step.
-      const Primitive& pivot = tight ? escape_primitives_.back() : pivots_[0];
       const int parts =
           std::max(1, static_cast<int>(std::ceil(std::abs(turn) / bin_ * pivot.samples)));
       bool ok = true;
       for (int i = 0; i <= parts && ok; ++i) {
         const double a = th + turn * i / parts;
-        ok = !hits(start.x, start.y, std::cos(a), std::sin(a), root_margin);
+        ok = !hits(start.x, start.y, std::cos(a), std::sin(a), margin);
       }
       if (!ok) continue;
       push(start.x, start.y, k, params_.pivot_cost * std::abs(turn) / bin_, -1);
     }
+  };
+  push_roots(tight);
+  if (heap_.empty() && !tight && params_.escape_margin < params_.sweep_margin) {
+    tight = true;
+    push_roots(true);
   }
   if (heap_.empty()) {
     return finish(tight ? "start pose has no free motion: obstacles within escape_margin of the "

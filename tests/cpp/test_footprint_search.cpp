@@ -450,6 +450,33 @@ TEST(FootprintSearch, AStartWithinTheSweepMarginEscapesAtTheEscapeMargin) {
   for (std::size_t i = 0; i < a.poses.size(); ++i) EXPECT_EQ(a.poses[i].x, b.poses[i].x);
 }
 
+TEST(FootprintSearch, AStartWhoseTurnToTheNearestBinsMeetsTheSweepMarginEscapesToo) {
+  // 0.03 rad off heading bin 0, 2.2 cm above a post by its right side and 6.5 cm below another
+  // by its front left corner: the start keeps the 2 cm sweep margin, but turning to bin 0 brings
+  // the side within 1 cm of the lower post and turning to bin 1 the corner within 1.6 cm of the
+  // upper one. At the sweep margin no root exists; at the escape margin both do.
+  OccupancyGrid g = carve(8.0, 4.0, 0.05, {{0.5, 7.5, 0.5, 3.5}});
+  g.set_blocked(g.world_to_cell({1.925, 0.625}), true);  // x 1.90..1.95, top edge y 0.65
+  g.set_blocked(g.world_to_cell({2.325, 1.475}), true);  // x 2.30..2.35, bottom edge y 1.45
+  g.set_blocked(g.world_to_cell({2.325, 1.525}), true);
+  const Footprint fp = Footprint::rectangle();
+  const Pose2 start(1.5, 0.672 - 0.4 * std::sin(0.03) + 0.35 * std::cos(0.03), 0.03);
+  const Vec2 goal(6.5, 1.5);
+  FootprintSearchParams off;
+  off.escape_margin = off.sweep_margin;
+  FootprintSearch stuck(fp, off);
+  stuck.set_grid(g);
+  ASSERT_FALSE(stuck.collides(start, off.sweep_margin));
+  const FootprintPath none = stuck.plan(start, goal);
+  EXPECT_EQ(none.reason,
+            "start pose has no free motion: obstacles within sweep_margin of the footprint");
+  FootprintSearch search(fp);
+  search.set_grid(g);
+  const FootprintPath path = search.plan(start, goal);
+  ASSERT_TRUE(path.found) << path.reason;
+  expect_path_free(fp, g, path);
+}
+
 TEST(FootprintSearch, SamePlanTwiceGivesTheSamePath) {
   const OccupancyGrid g = door_world();
   FootprintSearch search(Footprint::rectangle());

@@ -478,7 +478,6 @@ void FootprintSearch::build_primitives() {
     out.push_back(make_primitive(-1, 0.0, params_.pivot_cost, m));
   };
   build(params_.sweep_margin, primitives_);
-  pivots_.assign(primitives_.end() - 2, primitives_.end());
   build(params_.escape_margin, escape_primitives_);
 }
 
@@ -584,7 +583,7 @@ bool FootprintSearch::try_shot(const Node& from, const Vec2& goal, double& cost)
   const int diff = ((b - k) % n + n) % n;
   const int dir = diff <= n / 2 ? 1 : -1;
   const int turns = dir > 0 ? diff : n - diff;
-  const Primitive& pivot = pivots_[dir > 0 ? 0 : 1];
+  const Primitive& pivot = pivot_of(primitives_, dir);
   for (int i = 0; i < turns; ++i) {
     if (!sweep_free(from.x, from.y, k, pivot)) return false;
     k = ((k + dir) % n + n) % n;
@@ -765,7 +764,7 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
   auto push_roots = [&](bool escaping) {
     const double margin = escaping ? params_.escape_margin : params_.sweep_margin;
-    const Primitive& pivot = escaping ? escape_primitives_.back() : pivots_[0];
+    const Primitive& pivot = pivot_of(escaping ? escape_primitives_ : primitives_, 1);
     const double th = wrap_angle(start.theta);
     const double kb = th / bin_;
     const int lo = static_cast<int>(std::floor(kb));

@@ -358,10 +358,8 @@ struct NavigatorCore::Impl {
       const Vec2 p = q.position();
       double best = (p - line.front()).squaredNorm();
       for (std::size_t j = 1; j < line.size() && best > limit2; ++j) {
-        const Vec2 a = line[j - 1], ab = line[j] - a;
-        const double len2 = ab.squaredNorm();
-        const double u = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-        best = std::min(best, (p - (a + u * ab)).squaredNorm());
+        best =
+            std::min(best, (p - closest_point_on_segment(p, line[j - 1], line[j])).squaredNorm());
       }
       if (best > limit2) return true;
     }

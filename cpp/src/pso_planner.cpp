@@ -119,7 +119,6 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   // The arc check queries the full set (its poses are in reach too, but it is not ours).
   if (!pruned_ || params_.check_arc) clearance_.gather(world, region, pose_.position());
   start_clearance_ = clearance_at(pose_, kInf);
-  margin_ = detail::effective_margin(params_.safety_margin, start_clearance_);
   cos0_ = std::cos(pose_.theta);
   sin0_ = std::sin(pose_.theta);
 }
@@ -174,11 +173,9 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   // distance matter when the term is saturated.
   const bool saturated = std::isfinite(params_.influence_distance);
   c.clearance = clearance_at(c.predicted, saturated ? params_.influence_distance : kInf);
-  const double margin =
-      params_.speed_margin > 0.0
-          ? detail::effective_margin(params_.safety_margin + params_.speed_margin * std::abs(v),
-                                     start_clearance_)
-          : margin_;
+  // The speed plan's berth (speed_margin 0: the fixed safety_margin).
+  const double margin = detail::effective_margin(
+      params_.safety_margin + params_.speed_margin * std::abs(v), start_clearance_);
   if (c.clearance <= margin) {
     c.collision = true;
     c.fitness = kInf;

@@ -557,11 +557,15 @@ def _notes(results) -> List[str]:
     )
     if clear:
         lo = min(clear, key=lambda c: c[2])
+        pp = _core.PsoParams()
+        v_max = pp.limits.max_linear_velocity
+        at_speed = pp.safety_margin + pp.speed_margin * v_max
         notes.append(
             f"- The closest approach of an arriving run was "
             f"{lo[2]:.2f} m ({lo[0]} / {lo[1]}). PSO's hard safety margin grows with speed "
-            "(`speed_margin`: 5 cm at rest, 10 cm at 0.8 m/s), one default for the open rooms "
-            "and the 0.9 m doors; no scenario file sets its own."
+            f"(`speed_margin`: {100 * pp.safety_margin:.0f} cm at rest, {100 * at_speed:.0f} cm "
+            f"at {v_max:g} m/s), one default for the open rooms and the 0.9 m doors; no "
+            "scenario file sets its own."
         )
     pso = {n: r["pso"] for n, r in results.items() if "pso" in r}
     pso_reached = [n for n, run in pso.items() if run.status == "reached"]

@@ -203,9 +203,14 @@ class FootprintSearch {
   double step_{0.0};           // primitive length [m]
   std::vector<double> cos_;    // per heading bin
   std::vector<double> sin_;
+  // Straight, arcs, then the pivots by +1 and -1 bin (last two), at sweep_margin; the same set
+  // at escape_margin.
   std::vector<Primitive> primitives_;
-  std::vector<Primitive> pivots_;             // [0]: +1 bin, [1]: -1 bin (also in primitives_)
-  std::vector<Primitive> escape_primitives_;  // primitives_ at escape_margin
+  std::vector<Primitive> escape_primitives_;
+  // The one-bin pivot of `set` turning by `dir` (+1 counter-clockwise, -1 clockwise).
+  static const Primitive& pivot_of(const std::vector<Primitive>& set, int dir) {
+    return set[set.size() - (dir > 0 ? 2 : 1)];
+  }
 
   bool has_grid_{false};
   OccupancyGrid grid_{1, 1};

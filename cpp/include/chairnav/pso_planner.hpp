@@ -223,7 +223,6 @@ class PsoPlanner : public LocalPlanner {
   Command last_;         // the command the chair is executing
   bool has_bearing_{false};
   double start_clearance_{0.0};
-  double margin_{0.0};
   double cos0_{1.0}, sin0_{0.0};  // of pose_.theta: the first prediction step's, once per step
   CommandWindow window_;
 };

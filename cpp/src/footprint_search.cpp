@@ -229,21 +229,30 @@ int FootprintSearch::quick_check(double x, double y, double c, double s, double 
   } else {
     const double hl = 0.5 * footprint_.length() + margin;
     const double hw = 0.5 * footprint_.width() + margin;
-    outer = std::hypot(hl, hw);
+    outer = std::sqrt(hl * hl + hw * hw);
     inner = std::min(hl, hw);
   }
   if (e - kSqrt2 * res_ > outer + kEps) return 0;
   // A blocked centre within `inner` of P lies inside the footprint.
   if (e + res_ / kSqrt2 < inner - kEps) return 1;
   if (footprint_.shape() == Footprint::Shape::Rectangle) {
-    // Cut the rectangle into pieces about as long as it is wide: each piece's disc is much
-    // smaller than the whole one, so a chair beside a wall is still accepted at once.
     const double hl = 0.5 * footprint_.length() + margin;
     const double hw = 0.5 * footprint_.width() + margin;
-    const int pieces = std::max(1, static_cast<int>(std::ceil(hl / hw - 1e-9)));
-    if (pieces > 1) {
+    // A long rectangle also holds the discs of radius hw about the two points hl - hw before
+    // and behind P on its axis: most poses beside a wall are rejected here, without the rows
+    // (the fits-some-heading test of a cell no heading fits asks every heading).
+    if (hl > hw) {
+      for (const double along : {off - (hl - hw), off + (hl - hw)}) {
+        if (edt_at(x + c * along, y + s * along) + res_ / kSqrt2 < hw - kEps) return 1;
+      }
+    }
+    // Cut the rectangle into pieces about half as long as it is wide: each piece's disc is
+    // little wider than the rectangle, so a chair beside a wall is still accepted at once
+    // (pieces as long as wide accepted a pose only 1.3 half-widths from the wall).
+    const int pieces = 2 * std::max(1, static_cast<int>(std::ceil(hl / hw - 1e-9)));
+    {
       const double piece = 2.0 * hl / pieces;
-      const double radius = std::hypot(0.5 * piece, hw);
+      const double radius = std::sqrt(0.25 * piece * piece + hw * hw);
       bool all_clear = true;
       for (int i = 0; i < pieces && all_clear; ++i) {
         const double along = off - hl + (i + 0.5) * piece;
@@ -675,11 +684,14 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   }
   if (dijkstra_heap_.empty()) return finish("goal region has no free pose");
 
-  if (heuristic == nullptr) {
-    // 2-D Dijkstra from the goal region over fitting cells, 8-connected [m].
-    std::make_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());  // max-heap of -cost
-    const float straight = static_cast<float>(res), diag = static_cast<float>(kSqrt2 * res);
-    while (!dijkstra_heap_.empty()) {
+  // 2-D Dijkstra from the goal region over fitting cells, 8-connected [m], run lazily: h_of
+  // settles it only as far as the cell it is asked about needs (a cell's distance is final once
+  // the queue holds none shorter), so the first plan on a grid tests only the cells near enough
+  // to the goal for whether the chair fits there, not the whole window. The values read are
+  // those of the whole run, in the same order: the search is the same.
+  const float straight = static_cast<float>(res), diag = static_cast<float>(kSqrt2 * res);
+  auto settle = [&](long long cell) {
+    while (!dijkstra_heap_.empty() && -dijkstra_heap_.front().first < h2d_[cell]) {
       std::pop_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());
       const auto [negd, i] = dijkstra_heap_.back();
       dijkstra_heap_.pop_back();
@@ -701,7 +713,11 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
         }
       }
     }
+  };
+  if (heuristic == nullptr) {
+    std::make_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());  // max-heap of -cost
   } else {
+    dijkstra_heap_.clear();
     for (int r = 0; r < wrows; ++r) {
       for (int c = 0; c < wcols; ++c) {
         h2d_[static_cast<std::size_t>(r) * wcols + c] =
@@ -713,6 +729,7 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
   const double w = params_.heuristic_weight;
   auto h_of = [&](double x, double y, long long cell) {
     const double lb = std::max(0.0, std::hypot(goal.x() - x, goal.y() - y) - tol);
+    settle(cell);
     const float hc = h2d_[cell];
     if (!(hc < kInf)) return lb + kUnreachablePenalty;
     return std::max(lb, static_cast<double>(hc));

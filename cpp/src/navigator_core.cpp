@@ -468,7 +468,30 @@ struct NavigatorCore::Impl {
     Command rc;
     // Path following: the carrot on the refined path (or a pivot it makes here), else the
     // current way-point.
-    const Steer how = steer();
+    Steer how = steer();
+    // A pivot made off its spot (the chair turns once within pivot_reach of it) leaves the
+    // chair beside the path, whose next stretch may then pass an obstacle too close: search
+    // again from where the chair stands when the stretch moved by that offset does. At most
+    // once per kPivotResearchApart of the axle's travel, so that pivot, search and pivot again
+    // cannot loop where every new path's way left counts as progress.
+    if (how.ref.pivot) {
+      pivot_spot = how.ref.carrot;
+      pivoting = true;
+    } else if (pivoting) {
+      pivoting = false;
+      const Vec2 offset = pose.position() - pivot_spot;
+      if (offset.norm() > kPivotOffSpot && refined.valid() &&
+          recovery.active() == RecoveryKind::None &&
+          (!researched || (pose.position() - researched_at).norm() >= kPivotResearchApart) &&
+          !refined.shifted_clear(offset, kPivotCheckAhead, kPivotCheckMargin)) {
+        researched = true;
+        researched_at = pose.position();
+        const auto t1 = Clock::now();
+        refine();
+        out.global_time += seconds_since(t1);
+        how = steer();
+      }
+    }
     const PathReference& ref = how.ref;
     const Vec2 target = ref.carrot;
     if (recovery.active() != RecoveryKind::None &&
@@ -525,6 +548,14 @@ struct NavigatorCore::Impl {
   }
 
   RecoveryKind last_recovery{RecoveryKind::None};
+  bool pivoting{false};       // the last step pivoted where the path does
+  Vec2 pivot_spot{0.0, 0.0};  // the path's pivot spot then [m]
+  bool researched{false};     // a search after an off-spot pivot has run
+  Vec2 researched_at{0.0, 0.0};
+  static constexpr double kPivotOffSpot = 0.03;       // [m]
+  static constexpr double kPivotResearchApart = 0.5;  // [m]
+  static constexpr double kPivotCheckAhead = 1.5;     // [m] of the path after the pivot
+  static constexpr double kPivotCheckMargin = 0.01;   // [m] half the search's sweep margin
   TrackerParams tracker;
 
   // The tracker's command with its speed change held to tight_acceleration, on the same arc (w

@@ -329,6 +329,17 @@ bool RefinedPath::tight(double margin, double behind, double ahead) const {
   return false;
 }
 
+bool RefinedPath::shifted_clear(const Vec2& offset, double ahead, double margin) const {
+  if (!valid_) return true;
+  const auto& poses = last_.poses;
+  const double to = along_[near_] + ahead;
+  for (std::size_t k = near_; k < poses.size() && along_[k] <= to; ++k) {
+    const Pose2 q(poses[k].x + offset.x(), poses[k].y + offset.y(), poses[k].theta);
+    if (search_.collides(q, margin)) return false;
+  }
+  return true;
+}
+
 bool RefinedPath::pivot_free(const Pose2& pose, double turn) const {
   if (!active_) return false;
   // As the search checks its own pivots: the footprint grown by the sweep margin.

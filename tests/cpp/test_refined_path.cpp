@@ -272,6 +272,31 @@ TEST(RefinedPath, TightOnlyNearTheGap) {
   EXPECT_FALSE(refined.tight(0.15, 0.3, 1.0));
 }
 
+TEST(RefinedPath, APathMovedSidewaysIsClearOnlyWhereItsMovedPosesAre) {
+  // Through a 0.9 m gap the 0.7 m chair has 0.1 m a side: moved 5 cm sideways it keeps 5 cm
+  // from the jambs, moved 9 cm it comes within the 1 cm margin of one.
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  ASSERT_TRUE(refined.refine({0.8, 1.5, 0.0}, centres(g, straight_path(g)), {5.5, 1.5}));
+  FootprintSearch check(Footprint::rectangle());
+  check.set_grid(g);
+  const Pose2 at(1.5, 1.5, 0.0);
+  refined.follow(at);
+  EXPECT_TRUE(refined.shifted_clear({0.0, 0.0}, 3.0, 0.01));
+  for (const double dy : {-0.09, -0.05, 0.0, 0.05, 0.09}) {
+    // As the poses moved one by one say (the path runs along y = 1.5 here).
+    bool expect = true;
+    for (const Pose2& q : refined.poses()) {
+      if (q.x >= at.x - 0.1 && q.x <= at.x + 3.0 && check.collides({q.x, q.y + dy, q.theta}, 0.01))
+        expect = false;
+    }
+    EXPECT_EQ(refined.shifted_clear({0.0, dy}, 3.0, 0.01), expect) << dy;
+    EXPECT_EQ(expect, std::abs(dy) < 0.085) << dy;
+    // Only the stretch asked about counts: 0.3 m ahead the nose is still short of the wall.
+    EXPECT_TRUE(refined.shifted_clear({0.0, dy}, 0.3, 0.01)) << dy;
+  }
+}
+
 TEST(RefinedPath, NoRoomToPivotBesideAWall) {
   const OccupancyGrid g = wall_with_gap(0.9);
   RefinedPath refined(Footprint::rectangle(), g, {});

@@ -121,6 +121,11 @@ class RefinedPath {
   /// from `behind` [m] before the pose nearest the chair (as of the last locate()) to `ahead` [m]
   /// after it: a tight passage, where the chair must keep to the path. False without a path.
   bool tight(double margin, double behind, double ahead) const;
+  /// True when the path's poses from the one nearest the chair (as of the last locate()) to
+  /// `ahead` [m] after it, each moved by `offset` [m], keep the footprint grown by `margin` [m]
+  /// clear of every blocked cell: a chair beside the path by `offset` (a pivot made off its
+  /// spot) can drive it as it is. True without a path.
+  bool shifted_clear(const Vec2& offset, double ahead, double margin) const;
   /// The way left to the goal along the path from the pose nearest the chair (as of the last
   /// locate()) [m]: its arc length, its turning on the spot weighed at 0.3 m/rad (a pivot is
   /// progress too), then the D* path beyond the search's target. Infinity without a path.

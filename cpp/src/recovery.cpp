@@ -85,7 +85,7 @@ RecoveryKind Recovery::start(double t) {
 RecoveryKind Recovery::start(double t, const Vec2& at) {
   const RecoveryKind kind = start(t);
   if (kind == RecoveryKind::Replan) {
-    if (have_spot_ && (at - spot_).norm() <= kLoopRadius) {
+    if (have_spot_ && (at - spot_).norm() <= kLoopLeave) {
       ++loops_;
     } else {
       have_spot_ = true;

@@ -59,7 +59,7 @@ TEST(Recovery, TriesReplanPivotReverseWaitInTurnAndSkipsReverseWhenNotAllowed) {
   EXPECT_EQ(forward.summary(), "1 re-plan, 1 pivot, 1 wait");
 }
 
-TEST(Recovery, ACycleThatComesBackWhereTheLastBeganIsALoop) {
+TEST(Recovery, CyclesThatBeginWhereTheChairNeverLeftAreALoop) {
   Recovery r(params(), Footprint::rectangle(), kDt);
   r.observe(5.0, 0.0);
   const Vec2 spot(2.0, 1.0);
@@ -72,11 +72,15 @@ TEST(Recovery, ACycleThatComesBackWhereTheLastBeganIsALoop) {
     r.end(t);
     EXPECT_FALSE(r.looping()) << k;
   }
-  // Back at the spot (a rebase while backing up made that look like progress), the next cycles
-  // begin there: the second return is a loop, whose spot is the first cycle's.
+  // Near the spot again (a rebase while backing up made that look like progress), the next
+  // cycles begin within kLoopLeave of it, not at it: the second return is a loop, whose spot is
+  // the first cycle's.
+  const Vec2 returns[] = {{0.6, 0.0}, {-0.4, 1.2}};
+  static_assert(sizeof(returns) / sizeof(returns[0]) == Recovery::kLoopReturns);
   for (int cycle = 1; cycle <= Recovery::kLoopReturns; ++cycle) {
-    r.moved_to(spot + Vec2(0.3, 0.0));
-    ASSERT_EQ(r.start(t, spot + Vec2(0.3, 0.0)), RecoveryKind::Replan);
+    const Vec2 at = spot + returns[cycle - 1];
+    r.moved_to(at);
+    ASSERT_EQ(r.start(t, at), RecoveryKind::Replan);
     r.end(t);
     t += 5.0;
     EXPECT_EQ(r.looping(), cycle == Recovery::kLoopReturns) << cycle;

@@ -65,10 +65,12 @@ class Recovery {
   bool due(double t) const;
   /// Starts the next recovery of the cycle and returns it (Replan is done by the caller at once).
   RecoveryKind start(double t);
-  /// The same, the chair's axle at `at` [m]: cycles (their re-plans) that start within
-  /// kLoopRadius of where an earlier one started, the chair not having been farther than
-  /// kLoopLeave from there since, count as returns; kLoopReturns of them make looping() true
-  /// (one return still gets through often: the cycle's pivot and reverse change the approach).
+  /// The same, the chair's axle at `at` [m]: cycles (their re-plans) that start while the chair
+  /// has not been farther than kLoopLeave from where an earlier one started count as returns;
+  /// kLoopReturns of them make looping() true (one return still gets through often: the
+  /// cycle's pivot and reverse change the approach). Returns are counted wherever in that
+  /// circle a cycle starts: a cycle begun 0.6 m from the last, after a reverse and a new path
+  /// that counted as progress, is no way out either.
   RecoveryKind start(double t, const Vec2& at);
   /// Where the chair is now [m] (each control step): leaving the spot of the last cycle by more
   /// than kLoopLeave forgets it.
@@ -79,8 +81,7 @@ class Recovery {
   bool looping() const { return loops_ >= kLoopReturns; }
   /// Where the looping cycles began [m].
   const Vec2& loop_spot() const { return spot_; }
-  static constexpr double kLoopRadius = 0.5;  ///< [m]
-  static constexpr double kLoopLeave = 1.5;   ///< [m] more than a reverse recovery backs up
+  static constexpr double kLoopLeave = 1.5;  ///< [m] more than a reverse recovery backs up
   static constexpr int kLoopReturns = 2;
   /// The active behaviour (None when the planner drives).
   RecoveryKind active() const { return active_; }

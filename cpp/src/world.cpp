@@ -30,6 +30,15 @@ fcl::Transform3d planar_transform(const Vec2& p, double angle) {
   return tf;
 }
 
+// The same from the angle's cosine `c` and sine `s`, entry for entry what AngleAxisd about z
+// computes from them (its z diagonal is (1 - c) + c), for a caller that has them already.
+fcl::Transform3d planar_transform(const Vec2& p, double c, double s) {
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.linear() << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, (1.0 - c) + c;
+  tf.translation() << p.x(), p.y(), 0.0;
+  return tf;
+}
+
 void check_point(const Vec2& p, const char* what) {
   if (!std::isfinite(p.x()) || !std::isfinite(p.y())) {
     throw InvalidArgument(std::string(what) + " must be finite, got (" + format_number(p.x()) +
@@ -669,10 +678,13 @@ const std::vector<int>& ClearanceQuery::indices() const { return impl_->indices;
 double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
   const Impl& m = *impl_;
   if (m.candidates.empty()) return kInf;
-  const Vec2 c = footprint_.center(pose);
+  // One cosine and sine per query (this runs for every particle): the centre as
+  // Footprint::center computes it and the transform as footprint_transform does, from them.
+  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
+  const double off = footprint_.offset();
+  const Vec2 c(pose.x + ct * off - st * 0.0, pose.y + st * off + ct * 0.0);
   const bool disc = footprint_.shape() == Footprint::Shape::Circle;
   const double rf = footprint_.circumradius();
-  const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
   const double hl = 0.5 * footprint_.length(), hw = 0.5 * footprint_.width();
   const Vec2 u(ct, st), v(-st, ct);
   // |center - anchor| >= key + bound - |c - anchor|, so once key - shift reaches the best
@@ -694,7 +706,7 @@ double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
       // The obstacle's bounding disc against the rectangle itself ...
       const double lx = std::max(std::abs(u.dot(d)) - hl, 0.0);
       const double ly = std::max(std::abs(v.dot(d)) - hw, 0.0);
-      lb = std::hypot(lx, ly) - cand.bound;
+      lb = std::sqrt(lx * lx + ly * ly) - cand.bound;  // a bound: hypot's last bit is no matter
       if (cand.box) {
         // ... and, for a box, the separating-axis gap of the two rectangles: exact when the
         // nearest features face each other, much tighter than bounding discs.
@@ -714,7 +726,7 @@ double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
   }
   if (n == 0 || m.bounds[first] >= cap) return kInf;
   // Pass 2: exact FCL distances, the most promising first so that the rest prune well.
-  const fcl::Transform3d tf = footprint_transform(footprint_, pose);
+  const fcl::Transform3d tf = planar_transform(c, ct, st);
   const auto& objects = m.world->impl_->objects;
   auto exact = [&](std::size_t k) {
     const auto& obj = *objects[m.candidates[k].index];

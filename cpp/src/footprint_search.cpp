@@ -775,9 +775,10 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
 
   // A start already within the sweep margin of an obstacle escapes at escape_margin: one where
   // the footprint comes that close, or whose turn to its nearest heading bins does.
-  bool tight =
-      hits(start.x, start.y, std::cos(start.theta), std::sin(start.theta), params_.sweep_margin);
-  const double escape2 = params_.escape_distance * params_.escape_distance;
+  bool tight = tight_everywhere_ || hits(start.x, start.y, std::cos(start.theta),
+                                         std::sin(start.theta), params_.sweep_margin);
+  const double escape2 =
+      tight_everywhere_ ? kInf : params_.escape_distance * params_.escape_distance;
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
   auto push_roots = [&](bool escaping) {
     const double margin = escaping ? params_.escape_margin : params_.sweep_margin;
@@ -880,6 +881,15 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
     out.poses[i].theta = wrap_angle(out.poses[i].theta);
   }
   return finish(nullptr);
+}
+
+FootprintPath FootprintSearch::plan_tight(const Pose2& start, const Vec2& goal) const {
+  struct Reset {
+    bool& flag;
+    ~Reset() { flag = false; }
+  } reset{tight_everywhere_};
+  tight_everywhere_ = true;
+  return plan(start, goal);
 }
 
 }  // namespace chairnav

@@ -228,7 +228,9 @@ struct NavigatorCore::Impl {
       reason += " (the footprint search finds none either: " + refined.last().reason + ")";
     }
   }
-  bool search_to_goal() { return refined.refine(pose, {pose.position(), goal}, goal); }
+  bool search_to_goal() {
+    return refined.refine(pose, {pose.position(), goal}, goal, /*last_word=*/true);
+  }
   bool footprint_only{false};  // following a footprint path to the goal that D* Lite lacks
 
   // The local planner's target without a refined path: the current way-point (the goal

@@ -120,7 +120,8 @@ bool RefinedPath::blocks_ahead() {
   return false;
 }
 
-bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal) {
+bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
+                         bool last_word) {
   if (!active_) return false;
   goal_ = goal;
   // The target: the first path point at least `horizon` of arc length ahead, else the goal.
@@ -158,6 +159,9 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
       }
       if (found) break;
     }
+  }
+  if (!last_.found && last_word && last_.reason.rfind("exhausted", 0) == 0) {
+    last_ = search_.plan_tight(pose, target);
   }
   valid_ = last_.found;
   failed_ = !valid_;

@@ -523,6 +523,35 @@ TEST(FootprintSearch, NarrowGapHasNoWayThrough) {
   expect_path_free(search.footprint(), wide, through);
 }
 
+TEST(FootprintSearch, APlanAtTheEscapeMarginPassesAGapTheSweepMarginCloses) {
+  // A 0.73 m gap for the 0.7 m chair: 1.5 cm a side, inside the 2 cm sweep margin, outside the
+  // 5 mm escape margin. Collisions on a 1 cm raster, the lattice on 5 cm cells.
+  auto gap = [](double width) {
+    const double lo = 1.0 - 0.5 * width, hi = 1.0 + 0.5 * width;
+    return carve(5.0, 2.0, 0.01, {{0.3, 2.0, 0.3, 1.7}, {2.0, 2.1, lo, hi}, {2.1, 4.7, 0.3, 1.7}});
+  };
+  FootprintSearchParams params;
+  params.collision_subdivision = 5;
+  params.max_expansions = 2000000;
+  FootprintSearch search(Footprint::rectangle(), params);
+  search.set_grid(gap(0.73));
+  const Pose2 start(1.0, 1.0, 0.0);
+  const FootprintPath at_sweep = search.plan(start, {3.4, 1.0});
+  EXPECT_FALSE(at_sweep.found);
+  EXPECT_EQ(at_sweep.reason, "exhausted: no way through");
+  const FootprintPath tight = search.plan_tight(start, {3.4, 1.0});
+  ASSERT_TRUE(tight.found) << tight.reason;
+  expect_path_free(search.footprint(), search.collision_grid(), tight);
+  for (const Pose2& q : tight.poses) {
+    EXPECT_FALSE(search.collides(q, params.escape_margin)) << q.x << " " << q.y;
+  }
+  // plan() afterwards is the sweep-margin search again.
+  EXPECT_FALSE(search.plan(start, {3.4, 1.0}).found);
+  // A gap no wider than the chair stays closed at any margin.
+  search.set_grid(gap(0.70));
+  EXPECT_FALSE(search.plan_tight(start, {3.4, 1.0}).found);
+}
+
 // A 6 x 3 m room (walls 0.1 m thick) with a wall across x in [2.9, 3.1] leaving y in
 // (1.11, 1.89) open: a 0.78 m gap whose edges lie just past the 0.05 m cell edges at 1.10 and
 // 1.90, so that the 0.05 m raster closes it to 0.70 m, the 0.025 m raster only to 0.75 m.

@@ -140,6 +140,10 @@ class FootprintSearch {
   /// the wrong size.
   FootprintPath plan(const Pose2& start, const Vec2& goal,
                      const std::vector<float>* heuristic = nullptr) const;
+  /// The same with every motion checked at escape_margin instead of sweep_margin: the last
+  /// word before a navigator says no way exists (sweep_margin is a berth, not a proof; a gap
+  /// certified at 2 cm loses up to a raster cell to each side's rasterisation).
+  FootprintPath plan_tight(const Pose2& start, const Vec2& goal) const;
 
   const Footprint& footprint() const { return footprint_; }
   const FootprintSearchParams& params() const { return params_; }
@@ -212,6 +216,7 @@ class FootprintSearch {
     return set[set.size() - (dir > 0 ? 2 : 1)];
   }
 
+  mutable bool tight_everywhere_{false};  // plan_tight() is running
   bool has_grid_{false};
   OccupancyGrid grid_{1, 1};
   double res_{1.0};

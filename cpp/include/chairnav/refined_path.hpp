@@ -95,7 +95,11 @@ class RefinedPath {
   bool add_hits(const Scan& scan);
   /// Searches from `pose` toward the point `horizon` along `path` (cell centres of the D* path,
   /// chair to goal) or the goal itself when nearer; true when a path was found.
-  bool refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal);
+  /// `last_word`: a search that finds no way is tried once more at the search's escape_margin
+  /// everywhere (FootprintSearch::plan_tight) before it counts as none, as it must before a
+  /// navigator ends a run no_path.
+  bool refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
+              bool last_word = false);
   /// Cells of the D* path ahead (within the horizon) where no heading fits the footprint, grown
   /// into the neighbouring free cells of the same gap: truly impassable for the chair's axle.
   std::vector<Cell> impassable(const std::vector<Cell>& path) const;

@@ -228,8 +228,9 @@ struct NavigatorCore::Impl {
       reason += " (the footprint search finds none either: " + refined.last().reason + ")";
     }
   }
-  bool search_to_goal() {
-    return refined.refine(pose, {pose.position(), goal}, goal, /*last_word=*/true);
+  // `last_word`: where finding nothing ends the run no_path (FootprintSearch::plan_tight).
+  bool search_to_goal(bool last_word = true) {
+    return refined.refine(pose, {pose.position(), goal}, goal, last_word);
   }
   bool footprint_only{false};  // following a footprint path to the goal that D* Lite lacks
 
@@ -330,8 +331,10 @@ struct NavigatorCore::Impl {
       if (blocked.empty()) {
         // Every cell on the way fits the outline at some heading, yet no manoeuvre links them
         // (the chair cannot turn where the path turns): search straight to the goal, around
-        // the D* path, and follow that if there is one.
-        if (search_to_goal()) footprint_only = true;
+        // the D* path, and follow that if there is one (at the sweep margin: finding none
+        // here ends nothing, and a path at the escape margin only corners the chair where the
+        // way-points would still get it through).
+        if (search_to_goal(/*last_word=*/false)) footprint_only = true;
         return;
       }
       impassable_cells += blocked.size();

@@ -154,3 +154,15 @@ def test_a_timeout_and_a_missing_path_carry_reasons():
 def test_bad_recovery_limits_are_named(field, value, message):
     with pytest.raises(ValueError, match="^" + message.replace("(", r"\(").replace(")", r"\)") + "$"):
         cn.NavigatorParams(**{field: value})
+
+
+def test_no_path_is_not_claimed_where_only_the_sweep_margin_closes_the_way():
+    # clutter-200/187, the robot's post field: the oracle proved a way at 2 cm from every post,
+    # but the scan's hits block whole raster cells, so on the perceived map the search at its
+    # 2 cm sweep margin found none and the run ended no_path. Before that verdict the search is
+    # tried at the 5 mm escape margin, finds the way, and the robot drives it without contact.
+    from chairnav import worlds
+
+    run = cn.simulate(worlds.world("clutter-200/187"), planner="pso", seed=0, max_time=120)
+    assert run.status == "reached", run.reason
+    assert run.clearance.min() > 0.0

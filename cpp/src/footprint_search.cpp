@@ -250,17 +250,15 @@ int FootprintSearch::quick_check(double x, double y, double c, double s, double 
     // little wider than the rectangle, so a chair beside a wall is still accepted at once
     // (pieces as long as wide accepted a pose only 1.3 half-widths from the wall).
     const int pieces = 2 * std::max(1, static_cast<int>(std::ceil(hl / hw - 1e-9)));
-    {
-      const double piece = 2.0 * hl / pieces;
-      const double radius = std::sqrt(0.25 * piece * piece + hw * hw);
-      bool all_clear = true;
-      for (int i = 0; i < pieces && all_clear; ++i) {
-        const double along = off - hl + (i + 0.5) * piece;
-        const double ei = edt_at(x + c * along, y + s * along);
-        all_clear = ei - kSqrt2 * res_ > radius + kEps;
-      }
-      if (all_clear) return 0;
+    const double piece = 2.0 * hl / pieces;
+    const double radius = std::sqrt(0.25 * piece * piece + hw * hw);
+    bool all_clear = true;
+    for (int i = 0; i < pieces && all_clear; ++i) {
+      const double along = off - hl + (i + 0.5) * piece;
+      const double ei = edt_at(x + c * along, y + s * along);
+      all_clear = ei - kSqrt2 * res_ > radius + kEps;
     }
+    if (all_clear) return 0;
   }
   return -1;
 }
@@ -615,6 +613,16 @@ bool FootprintSearch::try_shot(const Node& from, const Vec2& goal, double& cost)
 
 FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
                                     const std::vector<float>* heuristic) const {
+  return search(start, goal, heuristic, false);
+}
+
+FootprintPath FootprintSearch::plan_tight(const Pose2& start, const Vec2& goal) const {
+  return search(start, goal, nullptr, true);
+}
+
+FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
+                                      const std::vector<float>* heuristic,
+                                      bool tight_everywhere) const {
   const auto t0 = std::chrono::steady_clock::now();
   grid();
   start.validate("start");
@@ -775,10 +783,10 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
 
   // A start already within the sweep margin of an obstacle escapes at escape_margin: one where
   // the footprint comes that close, or whose turn to its nearest heading bins does.
-  bool tight = tight_everywhere_ || hits(start.x, start.y, std::cos(start.theta),
-                                         std::sin(start.theta), params_.sweep_margin);
+  bool tight = tight_everywhere || hits(start.x, start.y, std::cos(start.theta),
+                                        std::sin(start.theta), params_.sweep_margin);
   const double escape2 =
-      tight_everywhere_ ? kInf : params_.escape_distance * params_.escape_distance;
+      tight_everywhere ? kInf : params_.escape_distance * params_.escape_distance;
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
   auto push_roots = [&](bool escaping) {
     const double margin = escaping ? params_.escape_margin : params_.sweep_margin;
@@ -881,15 +889,6 @@ FootprintPath FootprintSearch::plan(const Pose2& start, const Vec2& goal,
     out.poses[i].theta = wrap_angle(out.poses[i].theta);
   }
   return finish(nullptr);
-}
-
-FootprintPath FootprintSearch::plan_tight(const Pose2& start, const Vec2& goal) const {
-  struct Reset {
-    bool& flag;
-    ~Reset() { flag = false; }
-  } reset{tight_everywhere_};
-  tight_everywhere_ = true;
-  return plan(start, goal);
 }
 
 }  // namespace chairnav

@@ -216,7 +216,10 @@ class FootprintSearch {
     return set[set.size() - (dir > 0 ? 2 : 1)];
   }
 
-  mutable bool tight_everywhere_{false};  // plan_tight() is running
+  // plan() and plan_tight(): `tight_everywhere` checks every motion at escape_margin.
+  FootprintPath search(const Pose2& start, const Vec2& goal, const std::vector<float>* heuristic,
+                       bool tight_everywhere) const;
+
   bool has_grid_{false};
   OccupancyGrid grid_{1, 1};
   double res_{1.0};

@@ -251,7 +251,8 @@ void bind_core(py::module_& m) {
       .def_readwrite("x", &Pose2::x, "[m]")
       .def_readwrite("y", &Pose2::y, "[m]")
       .def_readwrite("theta", &Pose2::theta, "[rad]")
-      .def("transform", &Pose2::transform, py::arg("body_point"),
+      .def("transform", py::overload_cast<const Vec2&>(&Pose2::transform, py::const_),
+           py::arg("body_point"),
            "Map a body-frame point (x forward, y left) [m] to the world frame [m].")
       .def(
           "to_array", [](const Pose2& p) { return Eigen::Vector3d(p.x, p.y, p.theta); },

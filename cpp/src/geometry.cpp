@@ -32,8 +32,7 @@ double wrap_angle(double angle) {
 double angle_difference(double to, double from) { return wrap_angle(to - from); }
 
 Vec2 Pose2::transform(const Vec2& body_point) const {
-  const double c = std::cos(theta), s = std::sin(theta);
-  return {x + c * body_point.x() - s * body_point.y(), y + s * body_point.x() + c * body_point.y()};
+  return transform(body_point, std::cos(theta), std::sin(theta));
 }
 
 void Pose2::validate(const char* what) const {

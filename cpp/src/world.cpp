@@ -23,20 +23,17 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kObstacleHeight = 1.0;  // [m]
 constexpr double kFootprintHeight = kObstacleHeight;
 
-fcl::Transform3d planar_transform(const Vec2& p, double angle) {
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  tf.translation() << p.x(), p.y(), 0.0;
-  return tf;
-}
-
-// The same from the angle's cosine `c` and sine `s`, entry for entry what AngleAxisd about z
-// computes from them (its z diagonal is (1 - c) + c), for a caller that has them already.
+// The rotation about z by the angle whose cosine is `c` and sine `s`, entry for entry as
+// Eigen's AngleAxisd computes it (its z diagonal is (1 - c) + c), and the translation to `p`.
 fcl::Transform3d planar_transform(const Vec2& p, double c, double s) {
   fcl::Transform3d tf = fcl::Transform3d::Identity();
   tf.linear() << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, (1.0 - c) + c;
   tf.translation() << p.x(), p.y(), 0.0;
   return tf;
+}
+
+fcl::Transform3d planar_transform(const Vec2& p, double angle) {
+  return planar_transform(p, std::cos(angle), std::sin(angle));
 }
 
 void check_point(const Vec2& p, const char* what) {
@@ -678,11 +675,10 @@ const std::vector<int>& ClearanceQuery::indices() const { return impl_->indices;
 double ClearanceQuery::clearance(const Pose2& pose, double cap) const {
   const Impl& m = *impl_;
   if (m.candidates.empty()) return kInf;
-  // One cosine and sine per query (this runs for every particle): the centre as
-  // Footprint::center computes it and the transform as footprint_transform does, from them.
+  // One cosine and sine per query (this runs for every particle), for the centre, the bounds
+  // and FCL's transform.
   const double ct = std::cos(pose.theta), st = std::sin(pose.theta);
-  const double off = footprint_.offset();
-  const Vec2 c(pose.x + ct * off - st * 0.0, pose.y + st * off + ct * 0.0);
+  const Vec2 c = footprint_.center(pose, ct, st);
   const bool disc = footprint_.shape() == Footprint::Shape::Circle;
   const double rf = footprint_.circumradius();
   const double hl = 0.5 * footprint_.length(), hw = 0.5 * footprint_.width();

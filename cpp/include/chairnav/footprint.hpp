@@ -33,6 +33,10 @@ class Footprint {
   double circumradius() const;
   /// Centre of the footprint in the world for a chair at `pose` [m].
   Vec2 center(const Pose2& pose) const { return pose.transform({offset_, 0.0}); }
+  /// The same given cos(pose.theta) `c` and sin(pose.theta) `s`.
+  Vec2 center(const Pose2& pose, double c, double s) const {
+    return pose.transform({offset_, 0.0}, c, s);
+  }
   /// World bounding box of the footprint at `pose` [m].
   Aabb2 aabb(const Pose2& pose) const;
   /// Rectangle corners in the world, counter-clockwise (a circle returns its bounding square).

@@ -34,6 +34,11 @@ struct Pose2 {
   Vec2 position() const { return {x, y}; }
   /// Maps a point from the body frame (x forward, y left) to the world frame [m].
   Vec2 transform(const Vec2& body_point) const;
+  /// The same given cos(theta) `c` and sin(theta) `s` (a caller that has them already).
+  Vec2 transform(const Vec2& body_point, double c, double s) const {
+    return {x + c * body_point.x() - s * body_point.y(),
+            y + s * body_point.x() + c * body_point.y()};
+  }
   /// Throws InvalidArgument naming `what` if any component is not finite.
   void validate(const char* what = "pose") const;
 };

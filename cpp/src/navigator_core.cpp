@@ -487,9 +487,8 @@ struct NavigatorCore::Impl {
       const Vec2 offset = pose.position() - pivot_spot;
       if (offset.norm() > kPivotOffSpot && refined.valid() &&
           recovery.active() == RecoveryKind::None &&
-          (!researched || (pose.position() - researched_at).norm() >= kPivotResearchApart) &&
+          (pose.position() - researched_at).norm() >= kPivotResearchApart &&
           !refined.shifted_clear(offset, kPivotCheckAhead, kPivotCheckMargin)) {
-        researched = true;
         researched_at = pose.position();
         const auto t1 = Clock::now();
         refine();
@@ -555,12 +554,13 @@ struct NavigatorCore::Impl {
   RecoveryKind last_recovery{RecoveryKind::None};
   bool pivoting{false};       // the last step pivoted where the path does
   Vec2 pivot_spot{0.0, 0.0};  // the path's pivot spot then [m]
-  bool researched{false};     // a search after an off-spot pivot has run
-  Vec2 researched_at{0.0, 0.0};
+  // Where the last search after an off-spot pivot ran [m] (none yet: infinitely far).
+  Vec2 researched_at{std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity()};
   static constexpr double kPivotOffSpot = 0.03;       // [m]
   static constexpr double kPivotResearchApart = 0.5;  // [m]
   static constexpr double kPivotCheckAhead = 1.5;     // [m] of the path after the pivot
-  static constexpr double kPivotCheckMargin = 0.01;   // [m] half the search's sweep margin
+  static constexpr double kPivotCheckMargin = 0.01;   // [m] half the default sweep margin
   TrackerParams tracker;
 
   // The tracker's command with its speed change held to tight_acceleration, on the same arc (w

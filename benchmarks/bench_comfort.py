@@ -2,7 +2,7 @@
 (issue 12): path length, time, Sigma|dw|, lateral acceleration peak, jerk RMS and the
 discomfort score, so that PSO's advantage (or its lack) is not only smoothing.
 
-Rerun: .venv/bin/python benchmarks/bench_comfort.py [SCENARIO ...]
+Rerun: .venv/bin/python benchmarks/bench_comfort.py [SCENARIO ...]  (default: every shipped one)
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ KEYS = [("path_length", "path m", "{:6.2f}"), ("duration", "time s", "{:6.1f}"),
 
 
 def main(argv):
-    names = argv or ["paper-fig1", "paper-case1", "paper-case2", "apartment", "depot"]
+    names = argv or cn.list_scenarios()
     print(f"{'scenario':12s} {'planner':16s} {'smoother':8s} {'status':8s} "
           + " ".join(f"{h:>8s}" for _, h, _ in KEYS))
     for name in names:

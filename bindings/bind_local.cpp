@@ -30,14 +30,15 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Python thread could change the World it reads (add_box) or call this planner at the same time:
 // a crash, not a wrong answer. (The Navigator, which owns its world and planner, runs without it.)
 Command compute_step(const py::object& self, const Pose2& pose, const py::object& waypoint,
-                     const py::object& world_obj, const Command& last_command) {
+                     const py::object& world_obj, const Command& last_command,
+                     double last_acceleration) {
   LocalPlanner& planner = self.cast<LocalPlanner&>();
   const auto world = world_from(world_obj);
   const Vec2 wp = vec2_from(waypoint, "waypoint");
   // The planner reads the world until the next step (evaluate(), the FCL backend): it shares its
   // ownership, replacing (not accumulating, as keep_alive would) the previous one.
   planner.hold(world);
-  return planner.compute({pose, last_command}, wp, *world);
+  return planner.compute({pose, last_command, last_acceleration}, wp, *world);
 }
 
 }  // namespace
@@ -125,6 +126,11 @@ void bind_local(py::module_& m) {
       .def_readonly("gathered", &PlannerDiagnostics::gathered, "obstacles gathered near the chair")
       .def_readonly("feasible", &PlannerDiagnostics::feasible,
                     "False when every candidate collided (the command is then a braking one)")
+      .def_readonly("jerk_relaxed", &PlannerDiagnostics::jerk_relaxed,
+                    "PSO: the jerk limit gave way (nothing at it was safe or within the lateral "
+                    "cap), the command came from the whole comfort window")
+      .def_readonly("rotating", &PlannerDiagnostics::rotating,
+                    "PSO: turning on the spot toward the way-point at rest (rotate_first)")
       .def("__repr__", [](const PlannerDiagnostics& d) {
         std::ostringstream s;
         s << "PlannerDiagnostics(fitness=" << d.fitness << ", distance_term=" << d.distance_term
@@ -219,14 +225,15 @@ void bind_local(py::module_& m) {
       .def(
           "compute",
           [](const py::object& self, const Pose2& pose, const py::object& waypoint,
-             const py::object& world, const Command& last_command) {
-            return compute_step(self, pose, waypoint, world, last_command);
+             const py::object& world, const Command& last_command, double last_acceleration) {
+            return compute_step(self, pose, waypoint, world, last_command, last_acceleration);
           },
           py::arg("pose"), py::arg("waypoint"), py::arg("world"),
-          py::arg("last_command") = Command{},
+          py::arg("last_command") = Command{}, py::arg("last_acceleration") = 0.0,
           "The command (v [m/s] >= 0, w [rad/s]) for the next control period, from `pose` toward "
           "`waypoint` (x, y) [m] among the (perceived) obstacles of `world`. `last_command`: the "
-          "command applied during the previous period (acceleration limits, warm start).")
+          "command applied during the previous period (acceleration limits, warm start); "
+          "`last_acceleration`: its longitudinal acceleration [m/s^2] (the PSO's jerk limit).")
       .def_property_readonly("diagnostics", &LocalPlanner::diagnostics,
                              "Diagnostics of the last compute().")
       .def("reset", &LocalPlanner::reset, "Forget warm-start state; restart the random stream.")
@@ -318,16 +325,19 @@ void bind_local(py::module_& m) {
       .def(
           "prepare",
           [](const py::object& self, const Pose2& pose, const py::object& waypoint,
-             const py::object& world, const Command& last_command) {
+             const py::object& world, const Command& last_command, double last_acceleration) {
             auto& p = self.cast<PsoPlanner&>();
             const auto w = world_from(world);
             p.hold(w);
-            p.prepare({pose, last_command}, vec2_from(waypoint, "waypoint"), *w);
+            p.prepare({pose, last_command, last_acceleration}, vec2_from(waypoint, "waypoint"), *w);
           },
           py::arg("pose"), py::arg("waypoint"), py::arg("world"),
-          py::arg("last_command") = Command{},
+          py::arg("last_command") = Command{}, py::arg("last_acceleration") = 0.0,
           "Set up a step (window, gathered obstacles) without optimising; then evaluate().")
-      .def_property_readonly("window", &PsoPlanner::window, "command window of the last step")
+      .def_property_readonly("window", &PsoPlanner::window,
+                             "command window of the last step (at the jerk limit)")
+      .def_property_readonly("comfort_window", &PsoPlanner::comfort_window,
+                             "the last step's comfort window without the jerk limit")
       .def("evaluate", &PsoPlanner::evaluate, py::arg("command"),
            "Eq. (10) for `command` at the state of the last prepare()/compute().")
       .def(

@@ -86,6 +86,7 @@ void NavigatorParams::validate() const {
   TrackerParams{tight_speed}.validate();
   require_positive(tight_acceleration, "tight_acceleration");
   require_non_negative(tight_heading_lead, "tight_heading_lead");
+  require_non_negative(tight_slow_ahead, "tight_slow_ahead");
   if (!(refine_divergence > 0.0)) {  // NaN too; infinity is allowed (never)
     throw InvalidArgument("refine_divergence must be positive, got " +
                           format_number(refine_divergence));
@@ -156,6 +157,7 @@ struct NavigatorCore::Impl {
   Pose2 pose;
   double t{0.0};
   Command last_command;
+  double last_acceleration{0.0};  // of last_command [m/s^2]
   NavStatus status{NavStatus::Running};
   std::string reason;
   bool first{true};
@@ -449,6 +451,7 @@ struct NavigatorCore::Impl {
     out.status = status;
     if (status != NavStatus::Running) {
       last_command = {};
+      last_acceleration = 0.0;
       return out;
     }
     // 3. Stalled? The next recovery of the cycle (a re-plan happens at once).
@@ -528,7 +531,11 @@ struct NavigatorCore::Impl {
         desired = track_path(pose, aim, ref.stop, turn_free, tracker, params.limits);
         desired = comfortable(desired);
       } else {
-        desired = planner->compute({pose, last_command}, target, map.perceived());
+        desired =
+            planner->compute({pose, last_command, last_acceleration}, target, map.perceived());
+        if (desired.v > how.speed_cap) {
+          desired = {how.speed_cap, desired.w * (how.speed_cap / desired.v)};
+        }
       }
       out.tracked = ref.pivot || how.track;
       out.local_time = seconds_since(t0);
@@ -543,6 +550,7 @@ struct NavigatorCore::Impl {
       }
     }
     last_recovery = kind;
+    last_acceleration = (cmd.v - last_command.v) / params.dt;
     last_command = cmd;
     out.command = cmd;
     out.recovery = kind;
@@ -596,17 +604,27 @@ struct NavigatorCore::Impl {
   struct Steer {
     PathReference ref;
     bool track{false};
+    // The local planner's top speed before a tight passage (tight_slow_ahead) [m/s].
+    double speed_cap{std::numeric_limits<double>::infinity()};
   };
+  static constexpr double kTightAhead = 1.0;  // [m] the tracker takes over this far before
   Steer steer() {
     Steer out;
     out.ref.carrot = waypoint_carrot();
     if (!refined.valid()) return out;
     refined.locate(pose);  // the pose nearest the chair, for tight(), remaining(), reference()
-    bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, 1.0);
+    bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, kTightAhead);
     // A pivot ahead is the tracker's too: no local planner turns on the spot, and it needs
     // room to slow down for it (the PSO would drive up to it at full speed).
     if (params.track_tight && !tight) {
-      tight = std::isfinite(refined.reference(pose, 1.0).pivot_distance);
+      tight = std::isfinite(refined.reference(pose, kTightAhead).pivot_distance);
+    }
+    if (params.track_tight && !tight && params.tight_slow_ahead > kTightAhead) {
+      const double d = refined.tight_distance(params.tight_clearance, params.tight_slow_ahead);
+      if (std::isfinite(d)) {
+        out.speed_cap = std::sqrt(params.tight_speed * params.tight_speed +
+                                  params.tight_acceleration * std::max(0.0, d - kTightAhead));
+      }
     }
     if (!tight && !params.follow_refined_path && !footprint_only && !diverged) return out;
     for (int attempt = 0; attempt < 2; ++attempt) {

@@ -33,7 +33,10 @@ PsoParams PsoParams::paper() {
   p.brake_candidate = false;
   p.comfort_max_dv = kInf;
   p.comfort_max_dw = kInf;
+  p.comfort_max_jerk = kInf;
   p.max_lateral_acceleration = kInf;
+  p.comfort_turn_rate = kInf;
+  p.rotate_first = kInf;
   p.speed_margin = 0.0;
   p.change_weight_v = 0.0;
   p.change_weight_w = 0.0;
@@ -68,7 +71,17 @@ void PsoParams::validate() const {
   require_non_negative(change_weight_w, "change_weight_w");
   detail::require_positive_or_inf(comfort_max_dv, "comfort_max_dv");
   detail::require_positive_or_inf(comfort_max_dw, "comfort_max_dw");
+  detail::require_positive_or_inf(comfort_max_jerk, "comfort_max_jerk");
+  require_non_negative(jerk_clearance, "jerk_clearance");
   detail::require_positive_or_inf(max_lateral_acceleration, "max_lateral_acceleration");
+  detail::require_positive_or_inf(comfort_turn_rate, "comfort_turn_rate");
+  require_non_negative(turn_rate_weight, "turn_rate_weight");
+  detail::require_positive_or_inf(rotate_first, "rotate_first");
+  require_non_negative(rotate_done, "rotate_done");
+  if (rotate_done >= rotate_first) {
+    throw InvalidArgument("rotate_done must be below rotate_first (" + format_number(rotate_first) +
+                          " rad), got " + format_number(rotate_done));
+  }
   require_non_negative(speed_margin, "speed_margin");
 }
 
@@ -79,7 +92,10 @@ PsoPlanner::PsoPlanner(const PsoParams& params, const Footprint& footprint)
       near_(footprint, params.clearance_backend),
       swarm_(2, params.swarm) {}
 
-void PsoPlanner::reset() { swarm_.reseed(params_.swarm.seed); }
+void PsoPlanner::reset() {
+  swarm_.reseed(params_.swarm.seed);
+  rotating_ = false;
+}
 
 void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const World& world) {
   state.pose.validate("pose");
@@ -92,6 +108,9 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   last_ = state.last_command;
   window_ = CommandWindow::around(params_.limits, state.last_command, params_.dt,
                                   params_.comfort_max_dv, params_.comfort_max_dw);
+  comfort_ = window_;
+  if (std::isfinite(params_.comfort_max_jerk))
+    require_finite(state.last_acceleration, "last_acceleration");
   const Vec2 to_goal = waypoint - pose_.position();
   has_bearing_ = to_goal.norm() > 1e-9;
   bearing_ = has_bearing_ ? std::atan2(to_goal.y(), to_goal.x()) : 0.0;
@@ -101,7 +120,7 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   const CommandWindow hard = CommandWindow::around(params_.limits, state.last_command, params_.dt);
   const Footprint& fp = clearance_.footprint();
   const double T = prediction_time();
-  const double v_reach = std::max(window_.v_max, hard.v_max);
+  const double v_reach = std::max(comfort_.v_max, hard.v_max);
   const double reach = v_reach * T + fp.bounding_radius() + params_.influence_distance +
                        params_.safety_margin + params_.speed_margin * v_reach;
   const Aabb2 region = square_region(pose_.position(), reach);
@@ -109,7 +128,7 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   // the reference point by at most v T (Euler steps or the arc's chord), a body point at b
   // by 2 |sin(dtheta / 2)| |b| <= min(|w| T, 2) |b| more from the turn; a disc only by its
   // centre. With the region smaller than 2 R plus the footprint nothing can be pruned.
-  const double w_reach = std::max({std::abs(window_.w_min), std::abs(window_.w_max),
+  const double w_reach = std::max({std::abs(comfort_.w_min), std::abs(comfort_.w_max),
                                    std::abs(hard.w_min), std::abs(hard.w_max)});
   const double arm =
       fp.shape() == Footprint::Shape::Circle ? std::abs(fp.offset()) : fp.bounding_radius();
@@ -119,6 +138,35 @@ void PsoPlanner::prepare(const PlannerState& state, const Vec2& waypoint, const 
   // The arc check queries the full set (its poses are in reach too, but it is not ours).
   if (!pruned_ || params_.check_arc) clearance_.gather(world, region, pose_.position());
   start_clearance_ = clearance_at(pose_, kInf);
+  // Only in the open (clearance above jerk_clearance): near obstacles the chair keeps the whole
+  // comfort window to slow down or speed up as it must.
+  if (std::isfinite(params_.comfort_max_jerk) && start_clearance_ > params_.jerk_clearance) {
+    // The jerk limit: the acceleration within J dt of the last one, and no more than the jerk
+    // can take back to 0 before v reaches v_max or 0, so that speeding up to the top speed or
+    // slowing to a stop ends as gently as it began. From a = m J dt, taking a back by J dt per
+    // step changes v by J dt^2 S(m), S(m) = m + (m - 1) + ... + (m - n) = (n + 1) (m - n / 2)
+    // with n = floor(m): the most a for a change dv solves S(m) = dv / (J dt^2), piece by
+    // piece (n + 1 steps; a last step of less than J dt then ends it within the jerk).
+    // Clamping both ends into the comfort window keeps the window non-empty (an acceleration
+    // far outside it, as after a hard stop, gives the window's nearest edge).
+    const double J = params_.comfort_max_jerk, dt = params_.dt;
+    auto taper = [&](double dv) {
+      const double D = std::max(dv, 0.0) / (J * dt * dt);
+      // m (m + 1) / 2 = D is within a step of the answer: start there, then settle the piece.
+      double n = std::floor(0.5 * (std::sqrt(1.0 + 8.0 * D) - 1.0));
+      auto m_of = [D](double k) { return (D + 0.5 * k * (k + 1.0)) / (k + 1.0); };
+      while (n > 0.0 && m_of(n) < n) n -= 1.0;
+      while (m_of(n) >= n + 1.0) n += 1.0;
+      return m_of(n) * J * dt;
+    };
+    const double vm = params_.limits.max_linear_velocity;
+    const double v0 = std::clamp(state.last_command.v, 0.0, vm);
+    const double a0 = state.last_acceleration;
+    const double a_hi = std::min(a0 + J * dt, taper(vm - v0));
+    const double a_lo = std::max(a0 - J * dt, -taper(v0));
+    window_.v_min = std::clamp(v0 + a_lo * dt, comfort_.v_min, comfort_.v_max);
+    window_.v_max = std::clamp(v0 + std::max(a_lo, a_hi) * dt, comfort_.v_min, comfort_.v_max);
+  }
   cos0_ = std::cos(pose_.theta);
   sin0_ = std::sin(pose_.theta);
 }
@@ -168,6 +216,9 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   if (lateral > params_.max_lateral_acceleration) {
     c.fitness += PsoParams::kLateralPenalty * (lateral - params_.max_lateral_acceleration);
   }
+  if (std::abs(w) > params_.comfort_turn_rate) {
+    c.fitness += params_.turn_rate_weight * (std::abs(w) - params_.comfort_turn_rate);
+  }
   if (c.fitness > bound) return c;
   // rho: the footprint's clearance at the predicted pose. Only obstacles within the influence
   // distance matter when the term is saturated.
@@ -212,41 +263,86 @@ PsoCandidate PsoPlanner::evaluate_below(const Command& command, double bound) co
   return c;
 }
 
-Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, const World& world) {
-  prepare(state, waypoint, world);
-  const double lower[2] = {window_.v_min, window_.w_min};
-  const double upper[2] = {window_.v_max, window_.w_max};
+const PsoResult& PsoPlanner::search(const CommandWindow& window, const Command& last) {
+  const double lower[2] = {window.v_min, window.w_min};
+  const double upper[2] = {window.v_max, window.w_max};
   double guesses[4];
   int n_guesses = 0;
   if (params_.brake_candidate) {
-    const Command brake = window_.clamp({0.0, 0.0});
+    const Command brake = window.clamp({0.0, 0.0});
     guesses[2 * n_guesses] = brake.v;
     guesses[2 * n_guesses + 1] = brake.w;
     ++n_guesses;
   }
   if (params_.warm_start) {
-    const Command last = window_.clamp(state.last_command);
-    guesses[2 * n_guesses] = last.v;
-    guesses[2 * n_guesses + 1] = last.w;
+    const Command held = window.clamp(last);
+    guesses[2 * n_guesses] = held.v;
+    guesses[2 * n_guesses + 1] = held.w;
     ++n_guesses;
   }
   auto objective = [this](const double* x, double bound) {
     return evaluate_below({x[0], x[1]}, bound).fitness;
   };
-  const PsoResult& r = swarm_.minimize(objective, lower, upper, guesses, n_guesses);
+  return swarm_.minimize(objective, lower, upper, guesses, n_guesses);
+}
 
-  Command out{swarm_.best()[0], swarm_.best()[1]};
+bool PsoPlanner::rotate_first(const PlannerState& state, Command& out) {
+  const bool was = rotating_;
+  rotating_ = false;
+  if (!std::isfinite(params_.rotate_first) || !has_bearing_) return false;
+  const double error = angle_difference(bearing_, pose_.theta);
+  if (std::abs(error) <= (was ? params_.rotate_done : params_.rotate_first)) return false;
+  if (!was && std::abs(state.last_command.v) > PsoParams::kAtRest) return false;
+  const UnicycleLimits& l = params_.limits;
+  const double top = std::min(params_.comfort_turn_rate, l.max_angular_velocity);
+  const double rate = std::min({top, std::abs(error) / params_.dt,
+                                std::sqrt(2.0 * l.max_angular_acceleration * std::abs(error))});
+  // At rest the comfort window holds v = 0 (the jerk window may not: it is left here).
+  const Command turn = comfort_.clamp({0.0, std::copysign(rate, error)});
+  if (evaluate(turn).collision) return false;
+  rotating_ = true;
+  out = turn;
+  return true;
+}
+
+Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, const World& world) {
+  prepare(state, waypoint, world);
   diagnostics_ = PlannerDiagnostics{};
-  diagnostics_.iterations = r.iterations;
-  diagnostics_.evaluations = r.evaluations;
   diagnostics_.gathered = static_cast<int>(pruned_ ? near_.gathered() : clearance_.gathered());
-  diagnostics_.feasible = std::isfinite(r.fitness);
+  Command out;
+  double fitness = kInf;
+  if (rotate_first(state, out)) {
+    diagnostics_.rotating = true;
+    diagnostics_.evaluations = 1;
+    fitness = evaluate(out).fitness;  // finite: rotate_first() found the turn free
+  } else {
+    const PsoResult* r = &search(window_, state.last_command);
+    diagnostics_.iterations = r->iterations;
+    diagnostics_.evaluations = r->evaluations;
+    out = {swarm_.best()[0], swarm_.best()[1]};
+    fitness = r->fitness;
+    const bool jerk_limited = window_.v_min != comfort_.v_min || window_.v_max != comfort_.v_max;
+    if (jerk_limited && (!std::isfinite(fitness) ||
+                         std::abs(out.v * out.w) > params_.max_lateral_acceleration + 1e-9)) {
+      // Nothing safe at the jerk limit, or nothing within the lateral cap: slow (or speed up)
+      // harder, within the comfort window.
+      r = &search(comfort_, state.last_command);
+      diagnostics_.iterations += r->iterations;
+      diagnostics_.evaluations += r->evaluations;
+      diagnostics_.jerk_relaxed = r->fitness < fitness;
+      if (diagnostics_.jerk_relaxed) {
+        fitness = r->fitness;
+        out = {swarm_.best()[0], swarm_.best()[1]};
+      }
+    }
+  }
+  diagnostics_.feasible = std::isfinite(fitness);
   if (!diagnostics_.feasible) {
     // Nothing safe inside the (comfort) window: stop as hard as the chair allows.
     out = unicycle_.limit({0.0, 0.0}, state.last_command, params_.dt);
   }
   const PsoCandidate best = evaluate(out);
-  diagnostics_.fitness = diagnostics_.feasible ? r.fitness : best.fitness;
+  diagnostics_.fitness = diagnostics_.feasible ? fitness : best.fitness;
   diagnostics_.distance_term = best.distance_term;
   diagnostics_.heading_term = best.heading_term;
   diagnostics_.clearance_term = best.clearance_term;

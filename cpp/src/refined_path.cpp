@@ -12,6 +12,7 @@ namespace chairnav {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 void RefinementParams::validate() const {
@@ -331,6 +332,16 @@ bool RefinedPath::tight(double margin, double behind, double ahead) const {
     if (search_.collides(poses[k], margin)) return true;
   }
   return false;
+}
+
+double RefinedPath::tight_distance(double margin, double ahead) const {
+  if (!valid_) return kInf;
+  const auto& poses = last_.poses;
+  const double to = along_[near_] + ahead;
+  for (std::size_t k = near_; k < poses.size() && along_[k] <= to; ++k) {
+    if (search_.collides(poses[k], margin)) return along_[k] - along_[near_];
+  }
+  return kInf;
 }
 
 bool RefinedPath::shifted_clear(const Vec2& offset, double ahead, double margin) const {

@@ -990,6 +990,16 @@ class PlannerDiagnostics:
     def iterations(self) -> int:
         ...
     @property
+    def jerk_relaxed(self) -> bool:
+        """
+        PSO: the jerk limit gave way (nothing at it was safe or within the lateral cap), the command came from the whole comfort window
+        """
+    @property
+    def rotating(self) -> bool:
+        """
+        PSO: turning on the spot toward the way-point at rest (rotate_first)
+        """
+    @property
     def velocity_term(self) -> float:
         """
         DWA: weighted velocity
@@ -1090,9 +1100,9 @@ class LocalPlanner:
     @staticmethod
     def __new__(c, *args, **kwargs):
         ...
-    def compute(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ...) -> Command:
+    def compute(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ..., last_acceleration: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> Command:
         """
-        The command (v [m/s] >= 0, w [rad/s]) for the next control period, from `pose` toward `waypoint` (x, y) [m] among the (perceived) obstacles of `world`. `last_command`: the command applied during the previous period (acceleration limits, warm start).
+        The command (v [m/s] >= 0, w [rad/s]) for the next control period, from `pose` toward `waypoint` (x, y) [m] among the (perceived) obstacles of `world`. `last_command`: the command applied during the previous period (acceleration limits, warm start); `last_acceleration`: its longitudinal acceleration [m/s^2] (the PSO's jerk limit).
         """
     def reset(self) -> None:
         """
@@ -1151,7 +1161,7 @@ class PsoParams(PlannerParamsBase):
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, particles, iterations, variant, inertia, cognitive, social, max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed, alpha1, alpha2, alpha3, horizon_steps, integration, check_arc, influence_distance, bearing_weight, warm_start, brake_candidate, comfort_max_dv, comfort_max_dw, max_lateral_acceleration, speed_margin, change_weight_v, change_weight_w, safety_margin, clearance_backend. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, particles, iterations, variant, inertia, cognitive, social, max_velocity_fraction, early_stop_patience, early_stop_tolerance, seed, alpha1, alpha2, alpha3, horizon_steps, integration, check_arc, influence_distance, bearing_weight, warm_start, brake_candidate, comfort_max_dv, comfort_max_dw, comfort_max_jerk, jerk_clearance, max_lateral_acceleration, comfort_turn_rate, turn_rate_weight, rotate_first, rotate_done, speed_margin, change_weight_v, change_weight_w, safety_margin, clearance_backend. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -1262,6 +1272,22 @@ class PsoParams(PlannerParamsBase):
     def comfort_max_dw(self, arg1: typing.Any) -> None:
         ...
     @property
+    def comfort_max_jerk(self) -> float:
+        """
+        longitudinal jerk limit [m/s^3] (inf: off)
+        """
+    @comfort_max_jerk.setter
+    def comfort_max_jerk(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def comfort_turn_rate(self) -> float:
+        """
+        comfort turn rate |w| [rad/s], a penalty beyond it (inf: off)
+        """
+    @comfort_turn_rate.setter
+    def comfort_turn_rate(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def dt(self) -> float:
         """
         control period dT [s]
@@ -1326,6 +1352,14 @@ class PsoParams(PlannerParamsBase):
     def iterations(self, arg1: typing.Any) -> None:
         ...
     @property
+    def jerk_clearance(self) -> float:
+        """
+        the jerk limit holds only where the clearance exceeds this [m]
+        """
+    @jerk_clearance.setter
+    def jerk_clearance(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def limits(self) -> UnicycleLimits:
         """
         velocity and acceleration limits
@@ -1356,6 +1390,22 @@ class PsoParams(PlannerParamsBase):
         """
     @particles.setter
     def particles(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rotate_done(self) -> float:
+        """
+        ... until within this of it [rad]
+        """
+    @rotate_done.setter
+    def rotate_done(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def rotate_first(self) -> float:
+        """
+        at rest, turn on the spot first toward a way-point this far off the heading [rad] (inf: off)
+        """
+    @rotate_first.setter
+    def rotate_first(self, arg1: typing.Any) -> None:
         ...
     @property
     def safety_margin(self) -> float:
@@ -1396,6 +1446,14 @@ class PsoParams(PlannerParamsBase):
         """
     @swarm.setter
     def swarm(self, arg1: PsoOptions) -> None:
+        ...
+    @property
+    def turn_rate_weight(self) -> float:
+        """
+        the penalty per rad/s above comfort_turn_rate [1/(rad/s)]
+        """
+    @turn_rate_weight.setter
+    def turn_rate_weight(self, arg1: typing.Any) -> None:
         ...
     @property
     def variant(self) -> str:
@@ -1923,9 +1981,14 @@ class PsoPlanner(LocalPlanner):
         """
         Fitness on the grid v x w (arrays [m/s], [rad/s]) -> (len(v), len(w)) array.
         """
-    def prepare(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ...) -> None:
+    def prepare(self, pose: Pose2, waypoint: typing.Any, world: typing.Any, last_command: Command = ..., last_acceleration: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> None:
         """
         Set up a step (window, gathered obstacles) without optimising; then evaluate().
+        """
+    @property
+    def comfort_window(self) -> CommandWindow:
+        """
+        the last step's comfort window without the jerk limit
         """
     @property
     def footprint(self) -> Footprint:
@@ -1936,7 +1999,7 @@ class PsoPlanner(LocalPlanner):
     @property
     def window(self) -> CommandWindow:
         """
-        command window of the last step
+        command window of the last step (at the jerk limit)
         """
 class PotentialFieldPlanner(LocalPlanner):
     """
@@ -2640,7 +2703,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_heading_lead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_heading_lead, tight_slow_ahead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2917,6 +2980,14 @@ class NavigatorParams:
         """
     @tight_heading_lead.setter
     def tight_heading_lead(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tight_slow_ahead(self) -> float:
+        """
+        slow the local planner within this of a tight passage [m] (<= 1: off)
+        """
+    @tight_slow_ahead.setter
+    def tight_slow_ahead(self, arg1: typing.Any) -> None:
         ...
     @property
     def tight_speed(self) -> float:

@@ -331,6 +331,7 @@ NAVIGATOR_VALUES = {
     "tight_speed": 0.25,
     "tight_acceleration": 0.3,
     "tight_heading_lead": 0.2,
+    "tight_slow_ahead": 2.0,
     "smooth_velocity": True,
     "smoother": {"max_linear_velocity": 0.8, "min_linear_velocity": 0.0,
                  "max_angular_velocity": 1.5, "min_angular_velocity": -1.5,

@@ -88,10 +88,14 @@ def test_default_free_space_way_point_ahead_closed_form():
         pso = cn.PsoPlanner(p, footprint=CHAIR)
         last = cn.Command(0.8, 0.0)
         pose, world = cn.Pose2(0, 0, 0), cn.World()
-        cmd = pso.compute(pose, waypoint=(distance, 0.0), world=world, last_command=last)
+        v_star = min(0.8, distance / T)
+        # Already braking at the comfort cap when v* is below the speed (the jerk limit keeps
+        # the next acceleration near the last one), steady at v_max otherwise.
+        a_last = -p.comfort_max_dv / p.dt if v_star < last.v else 0.0
+        cmd = pso.compute(pose, waypoint=(distance, 0.0), world=world, last_command=last,
+                          last_acceleration=a_last)
         assert cmd.w == pytest.approx(0.0, abs=1e-3)
         # v* = min(v_max, D / T), reached at the comfort cap of comfort_max_dv per step.
-        v_star = min(0.8, distance / T)
         assert cmd.v == pytest.approx(max(v_star, last.v - p.comfort_max_dv), abs=5e-3)
 
 

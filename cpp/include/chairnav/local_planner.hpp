@@ -21,6 +21,9 @@ struct PlannerState {
   Pose2 pose;  ///< current pose [m, rad]
   Command
       last_command;  ///< command applied during the previous step (acceleration limits, warm start)
+  /// Longitudinal acceleration of the previous step [m/s^2]: (last_command.v - the v before it)
+  /// / dt. A jerk limit keeps the next one near it; 0 (the default) is steady driving.
+  double last_acceleration{0.0};
 };
 
 /// Diagnostics of the last compute(). Fields a planner does not use stay at their defaults.
@@ -42,6 +45,11 @@ struct PlannerDiagnostics {
   double velocity_term{0.0};  ///< DWA: weighted velocity score
   double change_term{0.0};    ///< PSO option: the command-change penalty
   int gathered{0};            ///< obstacles gathered near the chair for this step
+  /// PSO: the jerk limit gave way this step (nothing at it was safe, or within the lateral cap),
+  /// so the command came from the whole comfort window.
+  bool jerk_relaxed{false};
+  /// PSO: this step turns on the spot toward the way-point (PsoParams::rotate_first), no swarm.
+  bool rotating{false};
 };
 
 /// A local motion planner (PSO, potential field, DWA, Regulated Pure Pursuit). Implementations hold

@@ -138,6 +138,14 @@ struct NavigatorParams {
   /// 0.18 372, 0.27 373, 0.5 m for every footprint 351; the larger, the more the tracker turns
   /// (median sum |dw| 5.86, 7.24, 8.37 rad/s).
   double tight_heading_lead{0.18};
+  /// Slow before a tight passage: where the refined path turns tight (as for track_tight)
+  /// within tight_slow_ahead [m] but beyond the 1 m where the tracker takes over, the local
+  /// planner's speed is held to sqrt(tight_speed^2 + tight_acceleration (d - 1 m)) at a
+  /// distance d to it (its turn rate scaled alike, the same arc): the speed from which slowing
+  /// at half tight_acceleration arrives at tight_speed where the tracker starts. Without it
+  /// the local planner drives up at full speed and the tracker brakes at once (small house:
+  /// 0.8 to 0.5 m/s in one step). 0 or at most 1: off.
+  double tight_slow_ahead{2.5};
   /// The chair's bumper: a command whose next step would bring the footprint into contact with
   /// a perceived obstacle (one the chair knows of) is replaced by turning on the spot, or by
   /// standing still when that touches too. The stop ignores the acceleration limits, as an

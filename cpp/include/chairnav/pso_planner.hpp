@@ -118,11 +118,52 @@ struct PsoParams : PlannerParamsBase {
   /// ~1 m/s^3, and the paths get shorter, not longer: benchmarks/bench_comfort.py).
   double comfort_max_dv{0.05};
   double comfort_max_dw{0.3};  ///< [rad/s] per step (3 rad/s^2 at dt = 0.1 s)
+  /// Longitudinal jerk limit [m/s^3] (infinity = off): the next step's acceleration stays within
+  /// comfort_max_jerk * dt of the last one (PlannerState::last_acceleration), inside the comfort
+  /// window, and the acceleration tapers before v_max and 0 so that it can reach 0 at the same
+  /// jerk. When nothing there is safe, or nothing within the lateral cap, the swarm searches the
+  /// comfort window without it (diagnostics().jerk_relaxed), then the planner brakes with the
+  /// acceleration limits alone. Without it the swarm steps its acceleration between -0.5 and
+  /// +0.5 m/s^2 from one period to the next, and that tangential jerk was most of PSO's
+  /// discomfort on the paper's rooms (paper-case1: 32 of 58 s). mixed-400, PSO: 1 m/s^3 gave 393
+  /// of 400 arrivals, 2 gave 398, 3 gave 394 (`chairnav bench mixed-400 --planners pso --param
+  /// pso.comfort_max_jerk=1,2,3 --max-time 120`); on paper-case1 1 gave a discomfort of 33 s,
+  /// 2 gave 39 (DWA: 44).
+  double comfort_max_jerk{2.0};
+  /// The jerk limit holds only where the chair's clearance exceeds this [m] (0: wherever it is
+  /// not touching). Near obstacles a larger value leaves the chair the whole comfort window;
+  /// 0.3 and 0.5 m made paper-fig1's discomfort 62 s against 36 (at 1 m/s^3).
+  double jerk_clearance{0.0};
   /// Lateral comfort cap |v w| [m/s^2] (infinity = off): a command above it is penalised by
   /// kLateralPenalty per m/s^2 of excess, so the swarm turns tightly only when slow. A penalty,
   /// not a hard limit: when every command exceeds it (turning fast already), the least does.
   double max_lateral_acceleration{0.5};
   static constexpr double kLateralPenalty = 100.0;  ///< [1 / (m/s^2)]
+  /// Comfort turn rate |w| [rad/s] (infinity = off): a command turning faster is penalised by
+  /// turn_rate_weight per rad/s of excess, so that the chair turns in wide arcs where it can and
+  /// faster only where nothing slower is safe (a penalty, as the lateral cap). The passenger
+  /// feels the yaw rate even at walking pace, where v w is small. With it the w band of the
+  /// paper's rooms went from 1.00 / 1.10 rad/s to 0.80 / 0.80 (paper-case1 / paper-fig1; at
+  /// 1 m/s^3 of jerk), with no change in arrivals on mixed-400 (392 of 400 with and without).
+  double comfort_turn_rate{0.4};
+  /// The penalty per rad/s above comfort_turn_rate [1/(rad/s)]. It must outweigh what turning
+  /// faster at full speed gains on d_f over slowing down on the same arc (about 1 per rad/s on
+  /// the paper's rooms): at 3 the swarm turned at 0.62-0.67 rad/s at 0.8 m/s (bands 1.07 and
+  /// 1.02 rad/s on paper-case2 and paper-fig1), at 10 it slows and turns at 0.4.
+  double turn_rate_weight{10.0};
+  /// Turn on the spot first, as Nav2's rotation shim and pure pursuit's rotate-to-heading do:
+  /// at rest (last v at most kAtRest), with the way-point more than rotate_first off the
+  /// heading, the planner turns toward it on the spot at up to comfort_turn_rate (w_max when
+  /// that is off), slowing to stop there, while that turn is predicted free over the horizon,
+  /// until it is within rotate_done; then the swarm drives. The swarm itself never turns on the
+  /// spot: Eq. (10) rewards moving toward the way-point, so facing away from its path at the
+  /// start of paper-case2 it arced toward the U's arm and into the cup. Infinity: off. On fine
+  /// grids the navigator's refined path makes such turns itself (a pivot): mixed-400 gave 392
+  /// arrivals at 1.0, 1.2 and off alike; 1.0 turned the tb3 sandbox's robot on the spot at its
+  /// start (1.05 rad off) and that run then needed recoveries (37 s against 11 s at 1.2).
+  double rotate_first{1.2};                ///< [rad]
+  double rotate_done{0.3};                 ///< [rad]
+  static constexpr double kAtRest = 0.05;  ///< [m/s]
   /// The speed plan: a berth that grows with speed [s]. A command of speed v counts as
   /// colliding when its predicted clearance is at most safety_margin + speed_margin * v (the
   /// chair already closer: no closer than now), so the swarm keeps wider of obstacles at speed
@@ -188,8 +229,12 @@ class PsoPlanner : public LocalPlanner {
   /// Sets up a step without optimising: the command window and the gathered obstacles, as
   /// compute() does first. Then evaluate() scores any command (e.g. for a grid-search reference).
   void prepare(const PlannerState& state, const Vec2& waypoint, const World& world);
-  /// The command window of the last prepare() / compute().
+  /// The command window of the last prepare() / compute(): the comfort window narrowed by the
+  /// jerk limit, where the swarm searches first.
   const CommandWindow& window() const { return window_; }
+  /// The comfort window of the last prepare() / compute() without the jerk limit, which the
+  /// swarm searches when nothing in window() is safe or within the lateral cap.
+  const CommandWindow& comfort_window() const { return comfort_; }
   /// Eq. (10) for `command` at the state of the last prepare() / compute(). The obstacles are
   /// those that matter to the commands of the step's acceleration window (which holds the comfort
   /// window and every command compute() returns); score commands inside it. Throws
@@ -198,6 +243,10 @@ class PsoPlanner : public LocalPlanner {
 
  private:
   double prediction_time() const { return params_.dt * params_.horizon_steps; }
+  // The rotation at rest (PsoParams::rotate_first) into `out` when it applies and is free.
+  bool rotate_first(const PlannerState& state, Command& out);
+  // The swarm over `window`, seeded with the braking and warm-start candidates.
+  const PsoResult& search(const CommandWindow& window, const Command& last);
   // evaluate(), exact when the fitness is <= bound; above it may stop at a lower bound > bound.
   PsoCandidate evaluate_below(const Command& command, double bound) const;
   // Eq. (8) over the horizon for a finite command.
@@ -224,7 +273,9 @@ class PsoPlanner : public LocalPlanner {
   bool has_bearing_{false};
   double start_clearance_{0.0};
   double cos0_{1.0}, sin0_{0.0};  // of pose_.theta: the first prediction step's, once per step
-  CommandWindow window_;
+  CommandWindow window_;          // the step's commands: the comfort window at the jerk limit
+  CommandWindow comfort_;         // the comfort window alone
+  bool rotating_{false};          // the last step turned on the spot (rotate_first)
 };
 
 }  // namespace chairnav

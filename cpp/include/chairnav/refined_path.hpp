@@ -125,6 +125,10 @@ class RefinedPath {
   /// from `behind` [m] before the pose nearest the chair (as of the last locate()) to `ahead` [m]
   /// after it: a tight passage, where the chair must keep to the path. False without a path.
   bool tight(double margin, double behind, double ahead) const;
+  /// How far along the path, from the pose nearest the chair (as of the last locate()), the
+  /// first pose within `ahead` [m] lies whose footprint grown by `margin` [m] meets a blocked
+  /// cell [m]; infinity when none does or without a path.
+  double tight_distance(double margin, double ahead) const;
   /// True when the path's poses from the one nearest the chair (as of the last locate()) to
   /// `ahead` [m] after it, each moved by `offset` [m], keep the footprint grown by `margin` [m]
   /// clear of every blocked cell: a chair beside the path by `offset` (a pivot made off its

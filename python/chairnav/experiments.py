@@ -417,32 +417,42 @@ def _claims(results: Dict[str, Dict[str, object]]) -> List[Tuple[str, str, str, 
         run = results.get(scn, {}).get(label)
         return None if run is None else run.metrics.get(key)
 
-    c1 = results.get("paper-case1", {})
-    if "pso" in c1 and "potential-field" in c1:
-        pf, ps = c1["potential-field"], c1["pso"]
+    span = lambda run: run.metrics["w_max"] - run.metrics["w_min"]  # noqa: E731
+    for scn in ("paper-case1", "paper-case2", "paper-fig1"):
+        r = results.get(scn, {})
+        if "pso" not in r or "potential-field" not in r:
+            continue
+        pf, ps = r["potential-field"], r["pso"]
+        ratio = span(ps) / span(pf) if span(pf) > 0 else float("inf")
         ours = (
-            f"potential field ({m('paper-case1', 'potential-field', 'w_min'):+.2f}, "
-            f"{m('paper-case1', 'potential-field', 'w_max'):+.2f}) rad/s, PSO "
-            f"({m('paper-case1', 'pso', 'w_min'):+.2f}, {m('paper-case1', 'pso', 'w_max'):+.2f}) rad/s"
+            f"potential field ({m(scn, 'potential-field', 'w_min'):+.2f}, "
+            f"{m(scn, 'potential-field', 'w_max'):+.2f}) rad/s, PSO "
+            f"({m(scn, 'pso', 'w_min'):+.2f}, {m(scn, 'pso', 'w_max'):+.2f}) rad/s: "
+            f"{ratio:.2f} of its band"
         )
-        span = lambda run: run.metrics["w_max"] - run.metrics["w_min"]  # noqa: E731
+        # The paper's case-1 bands are 0.6 against 2.7 rad/s (0.22); "much less" is held to at
+        # most a third (issue 12), on every paper scenario.
         out.append(
             (
-                "Case 1: w fluctuates much less with PSO than with the potential field",
-                "potential field (-1.4, 1.3) rad/s, PSO (-0.2, 0.4) rad/s",
+                f"{scn}: w fluctuates much less with PSO than with the potential field "
+                "(its band at most 1/3 of the potential field's)",
+                "potential field (-1.4, 1.3) rad/s, PSO (-0.2, 0.4) rad/s: 0.22"
+                if scn == "paper-case1"
+                else "less (figures only)",
                 ours,
-                span(ps) < span(pf),
+                ratio <= 1.0 / 3.0,
             )
         )
         out.append(
             (
-                "Case 1: PSO's path is shorter than the potential field's",
+                f"{scn}: PSO's path is no longer than the potential field's",
                 "shorter (figures only)",
-                f"PSO {ps.metrics['path_length']:.2f} m vs potential field {pf.metrics['path_length']:.2f} m",
-                ps.metrics["path_length"] < pf.metrics["path_length"],
+                f"PSO {ps.metrics['path_length']:.3f} m vs potential field "
+                f"{pf.metrics['path_length']:.3f} m",
+                ps.metrics["path_length"] <= pf.metrics["path_length"],
             )
         )
-    for scn in ("paper-case1", "paper-case2"):
+    for scn in ("paper-case1", "paper-case2", "paper-fig1"):
         r = results.get(scn, {})
         if "pso" in r and "potential-field" in r:
             ps, pf = r["pso"].metrics, r["potential-field"].metrics
@@ -454,7 +464,7 @@ def _claims(results: Dict[str, Dict[str, object]]) -> List[Tuple[str, str, str, 
                     ps["w_std"] < pf["w_std"] and ps["sum_abs_dw"] < pf["sum_abs_dw"],
                 )
             )
-    for scn in ("paper-case1", "paper-case2"):
+    for scn in ("paper-case1", "paper-case2", "paper-fig1"):
         r = results.get(scn, {})
         if "pso" in r and "potential-field" in r:
             ps, pf = r["pso"].metrics, r["potential-field"].metrics

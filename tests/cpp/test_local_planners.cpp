@@ -462,52 +462,63 @@ TEST(PsoPlanner, TheJerkLimitKeepsTheAccelerationNearTheLastOne) {
   RecordProperty("relaxed", std::to_string(relaxed));
 }
 
+// The planner driving a chair on `world` toward `wp` period by period, as the navigator does:
+// each step is given the last command and its acceleration.
+struct ClosedLoop {
+  PsoPlanner& pso;
+  const World& world;
+  Pose2 pose{0, 0, 0};
+  Command last{};
+  double a_last{0.0};
+  // One period; returns the command.
+  Command step(const Vec2& wp) {
+    const Command c = pso.compute({pose, last, a_last}, wp, world);
+    pose = Unicycle(pso.params().limits).step(pose, c, pso.params().dt);
+    a_last = (c.v - last.v) / pso.params().dt;
+    last = c;
+    return c;
+  }
+};
+
 TEST(PsoPlanner, JerkLimitedDrivingAcceleratesAndStopsWithinTheJerk) {
   // Open floor, a way-point 6 m ahead: the speed rises to the top and falls to the stop with the
   // acceleration changing by at most J dt per step (the window at v_max and 0 tapers).
-  PsoParams p;
+  const PsoParams p;
   PsoPlanner pso(p, Footprint::rectangle());
-  World empty;
-  Unicycle chair(p.limits);
-  Pose2 pose(0, 0, 0);
-  Command last{};
-  double a_last = 0.0;
+  const World empty;
+  ClosedLoop loop{pso, empty};
   double worst = 0.0, top = 0.0;
-  for (int k = 0; k < 200 && (pose.position() - Vec2(6, 0)).norm() > 0.3; ++k) {
-    const Command c = pso.compute({pose, last, a_last}, Vec2(6, 0), empty);
+  for (int k = 0; k < 200 && (loop.pose.position() - Vec2(6, 0)).norm() > 0.3; ++k) {
+    const double a_before = loop.a_last;
+    const Command c = loop.step(Vec2(6, 0));
     ASSERT_TRUE(pso.diagnostics().feasible);
-    const double a = (c.v - last.v) / p.dt;
-    if (!pso.diagnostics().jerk_relaxed) worst = std::max(worst, std::abs(a - a_last) / p.dt);
+    if (!pso.diagnostics().jerk_relaxed) {
+      worst = std::max(worst, std::abs(loop.a_last - a_before) / p.dt);
+    }
     top = std::max(top, c.v);
-    pose = chair.step(pose, c, p.dt);
-    last = c;
-    a_last = a;
   }
   EXPECT_LE(worst, p.comfort_max_jerk + 1e-9);
   EXPECT_GT(top, 0.95 * p.limits.max_linear_velocity);
-  EXPECT_LE((pose.position() - Vec2(6, 0)).norm(), 0.3);
+  EXPECT_LE((loop.pose.position() - Vec2(6, 0)).norm(), 0.3);
 }
 
 TEST(PsoPlanner, AtRestTurnsOnTheSpotTowardAWayPointFarOffTheHeadingThenDrives) {
-  PsoParams p;
+  const PsoParams p;
   PsoPlanner pso(p, Footprint::rectangle());
-  World empty;
-  Unicycle chair(p.limits);
-  Pose2 pose(0, 0, 0);
+  const World empty;
+  ClosedLoop loop{pso, empty};
   const Vec2 wp(0.0, 3.0);  // pi/2 off the heading
-  Command last{};
-  double a_last = 0.0;
   int turned = 0;
+  Pose2 pose = loop.pose;  // where the swarm took over
   for (; turned < 100; ++turned) {
-    const Command c = pso.compute({pose, last, a_last}, wp, empty);
+    const Command before = loop.last;
+    pose = loop.pose;
+    const Command c = loop.step(wp);
     if (!pso.diagnostics().rotating) break;
     EXPECT_EQ(c.v, 0.0);
     EXPECT_GT(c.w, 0.0);
     EXPECT_LE(c.w, p.comfort_turn_rate + 1e-12);
-    EXPECT_LE(std::abs(c.w - last.w), p.comfort_max_dw + 1e-12);
-    pose = chair.step(pose, c, p.dt);
-    a_last = (c.v - last.v) / p.dt;
-    last = c;
+    EXPECT_LE(std::abs(c.w - before.w), p.comfort_max_dw + 1e-12);
   }
   // It turned until the way-point lay within rotate_done of the heading, and no further.
   EXPECT_GT(turned, 5);

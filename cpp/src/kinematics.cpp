@@ -70,4 +70,9 @@ Pose2 Unicycle::step_exact(const Pose2& p, double v, double w, double dt) {
   return detail::exact_step(p, std::cos(p.theta), std::sin(p.theta), v, w, dt);
 }
 
+double stopping_turn_rate(const UnicycleLimits& limits, double remaining, double top) {
+  return std::min({top, limits.max_angular_velocity,
+                   std::sqrt(2.0 * limits.max_angular_acceleration * std::abs(remaining))});
+}
+
 }  // namespace chairnav

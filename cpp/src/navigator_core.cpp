@@ -613,18 +613,21 @@ struct NavigatorCore::Impl {
     out.ref.carrot = waypoint_carrot();
     if (!refined.valid()) return out;
     refined.locate(pose);  // the pose nearest the chair, for tight(), remaining(), reference()
-    bool tight = params.track_tight && refined.tight(params.tight_clearance, 0.3, kTightAhead);
+    // One scan ahead serves both the tracker's kTightAhead and the slow-down's reach.
+    const double d = params.track_tight
+                         ? refined.tight_distance(params.tight_clearance,
+                                                  std::max(kTightAhead, params.tight_slow_ahead))
+                         : std::numeric_limits<double>::infinity();
+    bool tight =
+        params.track_tight && (d <= kTightAhead || refined.tight(params.tight_clearance, 0.3, 0.0));
     // A pivot ahead is the tracker's too: no local planner turns on the spot, and it needs
     // room to slow down for it (the PSO would drive up to it at full speed).
     if (params.track_tight && !tight) {
       tight = std::isfinite(refined.reference(pose, kTightAhead).pivot_distance);
     }
-    if (params.track_tight && !tight && params.tight_slow_ahead > kTightAhead) {
-      const double d = refined.tight_distance(params.tight_clearance, params.tight_slow_ahead);
-      if (std::isfinite(d)) {
-        out.speed_cap = std::sqrt(params.tight_speed * params.tight_speed +
-                                  params.tight_acceleration * std::max(0.0, d - kTightAhead));
-      }
+    if (!tight && std::isfinite(d)) {  // tight within tight_slow_ahead, beyond kTightAhead
+      out.speed_cap = std::sqrt(params.tight_speed * params.tight_speed +
+                                params.tight_acceleration * (d - kTightAhead));
     }
     if (!tight && !params.follow_refined_path && !footprint_only && !diverged) return out;
     for (int attempt = 0; attempt < 2; ++attempt) {
@@ -675,10 +678,8 @@ struct NavigatorCore::Impl {
   // Turning on the spot by `error` [rad] (signed): at most the pivot rate, slowing so that the
   // angular acceleration limit can stop it there.
   Command pivot_command(double error) const {
-    const UnicycleLimits& l = params.limits;
-    const double rate =
-        std::min({tracker.turn_rate, l.max_angular_velocity, std::abs(error) / params.dt,
-                  std::sqrt(2.0 * l.max_angular_acceleration * std::abs(error))});
+    const double rate = std::min(stopping_turn_rate(params.limits, error, tracker.turn_rate),
+                                 std::abs(error) / params.dt);
     return {0.0, error >= 0.0 ? rate : -rate};
   }
 };

@@ -286,22 +286,22 @@ const PsoResult& PsoPlanner::search(const CommandWindow& window, const Command& 
   return swarm_.minimize(objective, lower, upper, guesses, n_guesses);
 }
 
-bool PsoPlanner::rotate_first(const PlannerState& state, Command& out) {
+bool PsoPlanner::rotate_first(const PlannerState& state, Command& out, double& fitness) {
   const bool was = rotating_;
   rotating_ = false;
   if (!std::isfinite(params_.rotate_first) || !has_bearing_) return false;
   const double error = angle_difference(bearing_, pose_.theta);
   if (std::abs(error) <= (was ? params_.rotate_done : params_.rotate_first)) return false;
   if (!was && std::abs(state.last_command.v) > PsoParams::kAtRest) return false;
-  const UnicycleLimits& l = params_.limits;
-  const double top = std::min(params_.comfort_turn_rate, l.max_angular_velocity);
-  const double rate = std::min({top, std::abs(error) / params_.dt,
-                                std::sqrt(2.0 * l.max_angular_acceleration * std::abs(error))});
+  const double rate = std::min(stopping_turn_rate(params_.limits, error, params_.comfort_turn_rate),
+                               std::abs(error) / params_.dt);
   // At rest the comfort window holds v = 0 (the jerk window may not: it is left here).
   const Command turn = comfort_.clamp({0.0, std::copysign(rate, error)});
-  if (evaluate(turn).collision) return false;
+  const PsoCandidate c = evaluate(turn);
+  if (c.collision) return false;
   rotating_ = true;
   out = turn;
+  fitness = c.fitness;
   return true;
 }
 
@@ -311,10 +311,9 @@ Command PsoPlanner::compute(const PlannerState& state, const Vec2& waypoint, con
   diagnostics_.gathered = static_cast<int>(pruned_ ? near_.gathered() : clearance_.gathered());
   Command out;
   double fitness = kInf;
-  if (rotate_first(state, out)) {
+  if (rotate_first(state, out, fitness)) {
     diagnostics_.rotating = true;
     diagnostics_.evaluations = 1;
-    fitness = evaluate(out).fitness;  // finite: rotate_first() found the turn free
   } else {
     const PsoResult* r = &search(window_, state.last_command);
     diagnostics_.iterations = r->iterations;

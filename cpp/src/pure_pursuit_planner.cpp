@@ -119,9 +119,7 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
       // remaining angle at the angular acceleration limit (sqrt(2 alpha_max |a|)).
       step_.rotating = true;
       step_.regulated_velocity = 0.0;
-      const double speed =
-          std::min({p.rotate_to_heading_angular_vel, lim.max_angular_velocity,
-                    std::sqrt(2.0 * lim.max_angular_acceleration * std::abs(step_.bearing))});
+      const double speed = stopping_turn_rate(lim, step_.bearing, p.rotate_to_heading_angular_vel);
       cmd = window_.clamp({0.0, std::copysign(speed, step_.bearing)});
     } else {
       // Nav2's applyConstraints: the lower of the curvature and proximity speeds, floored at
@@ -209,8 +207,7 @@ Command PurePursuitPlanner::compute(const PlannerState& state, const Vec2& waypo
       // re-aims the arc); when neither is free it stays braked.
       if (!step_.rotating && cmd.v < p.min_approach_linear_velocity && step_.bearing != 0.0) {
         const double speed =
-            std::min({p.rotate_to_heading_angular_vel, lim.max_angular_velocity,
-                      std::sqrt(2.0 * lim.max_angular_acceleration * std::abs(step_.bearing))});
+            stopping_turn_rate(lim, step_.bearing, p.rotate_to_heading_angular_vel);
         // Toward the carrot first; if that swings the footprint into something, away from it.
         for (const double side : {1.0, -1.0}) {
           const double wanted = side * std::copysign(speed, step_.bearing);

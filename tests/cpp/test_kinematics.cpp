@@ -126,3 +126,23 @@ TEST(Kinematics, BadInputsNameTheValue) {
     EXPECT_STREQ(e.what(), "v must be finite, got nan");
   }
 }
+
+TEST(Kinematics, StoppingTurnRateIsTheSlowestOfTopWmaxAndTheBrakingBound) {
+  UnicycleLimits l;
+  l.max_angular_velocity = 1.5;
+  l.max_angular_acceleration = 2.0;
+  // Far from the heading: the top rate; near it: sqrt(2 alpha |remaining|), either sign.
+  EXPECT_DOUBLE_EQ(stopping_turn_rate(l, 3.0, 0.6), 0.6);
+  EXPECT_DOUBLE_EQ(stopping_turn_rate(l, -0.01, 0.6), std::sqrt(2.0 * 2.0 * 0.01));
+  EXPECT_DOUBLE_EQ(stopping_turn_rate(l, 0.0, 0.6), 0.0);
+  // A top above w_max gives w_max; with alpha_max off only the two caps remain.
+  EXPECT_DOUBLE_EQ(stopping_turn_rate(l, 3.0, 5.0), 1.5);
+  l.max_angular_acceleration = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(stopping_turn_rate(l, 0.01, 0.6), 0.6);
+  // Turning at that rate and braking at alpha_max stops within the remaining angle.
+  l.max_angular_acceleration = 2.0;
+  for (const double remaining : {0.02, 0.1, 0.5}) {
+    const double w = stopping_turn_rate(l, remaining, 10.0);
+    EXPECT_LE(w * w / (2.0 * l.max_angular_acceleration), remaining + 1e-12);
+  }
+}

@@ -27,6 +27,11 @@ struct UnicycleLimits {
   void validate() const;
 };
 
+/// The fastest turn on the spot toward a heading `remaining` [rad] away (either sign) [rad/s,
+/// non-negative]: at most `top` and w_max, and slow enough that alpha_max can still stop the
+/// turn there, sqrt(2 alpha_max |remaining|) (Nav2's rotateToHeading).
+double stopping_turn_rate(const UnicycleLimits& limits, double remaining, double top);
+
 /// How `Unicycle::step` integrates Eq. (1) over one sampling period.
 enum class Integration {
   Euler,     ///< the paper's Eq. (8): heading held at its start value during the step

@@ -147,9 +147,9 @@ struct PsoParams : PlannerParamsBase {
   /// 1 m/s^3 of jerk), with no change in arrivals on mixed-400 (392 of 400 with and without).
   double comfort_turn_rate{0.4};
   /// The penalty per rad/s above comfort_turn_rate [1/(rad/s)]. It must outweigh what turning
-  /// faster at full speed gains on d_f over slowing down on the same arc (about 1 per rad/s on
-  /// the paper's rooms): at 3 the swarm turned at 0.62-0.67 rad/s at 0.8 m/s (bands 1.07 and
-  /// 1.02 rad/s on paper-case2 and paper-fig1), at 10 it slows and turns at 0.4.
+  /// faster at full speed gains on d_f over slowing down on the same arc: at 3 the swarm turned
+  /// at 0.62-0.67 rad/s at 0.8 m/s (bands 1.07 and 1.02 rad/s on paper-case2 and paper-fig1),
+  /// at 10 it slows and turns at 0.4.
   double turn_rate_weight{10.0};
   /// Turn on the spot first, as Nav2's rotation shim and pure pursuit's rotate-to-heading do:
   /// at rest (last v at most kAtRest), with the way-point more than rotate_first off the
@@ -159,8 +159,9 @@ struct PsoParams : PlannerParamsBase {
   /// spot: Eq. (10) rewards moving toward the way-point, so facing away from its path at the
   /// start of paper-case2 it arced toward the U's arm and into the cup. Infinity: off. On fine
   /// grids the navigator's refined path makes such turns itself (a pivot): mixed-400 gave 392
-  /// arrivals at 1.0, 1.2 and off alike; 1.0 turned the tb3 sandbox's robot on the spot at its
-  /// start (1.05 rad off) and that run then needed recoveries (37 s against 11 s at 1.2).
+  /// arrivals at 1.0, 1.2 and off alike (at 1 m/s^3, before tight_slow_ahead); 1.0 turned the tb3
+  /// sandbox's robot on the spot at its start (1.05 rad off) and that run then needed recoveries
+  /// (37 s against 11 s at 1.2).
   double rotate_first{1.2};                ///< [rad]
   double rotate_done{0.3};                 ///< [rad]
   static constexpr double kAtRest = 0.05;  ///< [m/s]
@@ -243,8 +244,9 @@ class PsoPlanner : public LocalPlanner {
 
  private:
   double prediction_time() const { return params_.dt * params_.horizon_steps; }
-  // The rotation at rest (PsoParams::rotate_first) into `out` when it applies and is free.
-  bool rotate_first(const PlannerState& state, Command& out);
+  // The rotation at rest (PsoParams::rotate_first) into `out`, its fitness into `fitness`,
+  // when it applies and is free.
+  bool rotate_first(const PlannerState& state, Command& out, double& fitness);
   // The swarm over `window`, seeded with the braking and warm-start candidates.
   const PsoResult& search(const CommandWindow& window, const Command& last);
   // evaluate(), exact when the fitness is <= bound; above it may stop at a lower bound > bound.

@@ -115,8 +115,11 @@ heuristic weight 1.3, the analytic shot every 10 expansions.)doc");
       .def_readonly("found", &FootprintPath::found,
                     "A collision-free path reaches the goal region.")
       .def_readonly("reason", &FootprintPath::reason,
-                    "'' when found; else 'start pose collides', 'goal region has no free pose', "
-                    "'exhausted: no way through' or 'expansion cap N reached'.")
+                    "'' when found; else 'start pose collides', 'start pose has no free motion: "
+                    "...', 'goal region has no free pose', 'exhausted: no way through' or "
+                    "'expansion cap N reached'.")
+      .def_readonly("pinned", &FootprintPath::pinned,
+                    "Not found because of the start pose (it collides, or has no free motion).")
       .def_property_readonly(
           "poses", [](const FootprintPath& p) { return poses_array(p.poses); },
           "(N, 3) array of axle poses (x [m], y [m], theta [rad]), start..goal, one per motion "

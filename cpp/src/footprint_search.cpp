@@ -637,6 +637,7 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
     if (reason != nullptr) {
       out.found = false;
       out.reason = reason;
+      out.pinned = out.reason.rfind("start pose", 0) == 0;
       out.poses.clear();
     }
     out.compute_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

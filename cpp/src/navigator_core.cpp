@@ -9,6 +9,7 @@
 #include "chairnav/path_tracker.hpp"
 #include "chairnav/planner_registry.hpp"
 #include "chairnav/safety_stop.hpp"
+#include "planner_support.hpp"
 
 namespace chairnav {
 
@@ -85,6 +86,7 @@ void NavigatorParams::validate() const {
   require_non_negative(tight_clearance, "tight_clearance");
   TrackerParams{tight_speed}.validate();
   require_positive(tight_acceleration, "tight_acceleration");
+  detail::require_positive_or_inf(tight_turn_acceleration, "tight_turn_acceleration");
   require_non_negative(tight_heading_lead, "tight_heading_lead");
   require_non_negative(tight_slow_ahead, "tight_slow_ahead");
   if (!(refine_divergence > 0.0)) {  // NaN too; infinity is allowed (never)
@@ -224,10 +226,12 @@ struct NavigatorCore::Impl {
       footprint_only = true;
       return;
     }
+    if (back_out_of_pin()) return;
     status = NavStatus::NoPath;
     reason = "no path on " + from + " to the goal";
     if (refined.active()) {
-      reason += " (the footprint search finds none either: " + refined.last().reason + ")";
+      reason +=
+          " (the footprint search finds none either: " + refined.last().reason + backed_out() + ")";
     }
   }
   // `last_word`: where finding nothing ends the run no_path (FootprintSearch::plan_tight).
@@ -235,6 +239,41 @@ struct NavigatorCore::Impl {
     return refined.refine(pose, {pose.position(), goal}, goal, last_word);
   }
   bool footprint_only{false};  // following a footprint path to the goal that D* Lite lacks
+
+  // Before a footprint search that finds nothing ends the run no_path, the chair backs up along
+  // its recent trajectory (free when it drove it) and the plan and the search run again from
+  // there (step(), pin_pending): the search's verdict can be about where the chair stands, not
+  // about a way to the goal.
+  // - Pinned: on the search's raster (cells finer than the map's, the known obstacles
+  //   rasterised, every scan hit blocking its cell) the outline comes within escape_margin of a
+  //   blocked cell at every heading it could turn to first. clutter-200/143 ended no_path 1 cm
+  //   from the real post.
+  // - Exhausted: the lattice has no reverse motions, so a chair that drove into a nook too
+  //   narrow to turn in has no way out forward (clutter-200/175).
+  // Not at the start (no trajectory to back along: an unreachable goal is no_path at once), nor
+  // when the goal region has no free pose; at most kPinEscapes times without leaving the spot
+  // of the first.
+  bool back_out_of_pin() {
+    const FootprintPath& last = refined.last();
+    if (last.found || past.empty() || last.reason.rfind("goal region", 0) == 0) return false;
+    if (pin_escapes > 0 && (pose.position() - pin_spot).norm() > Recovery::kLoopLeave) {
+      pin_escapes = 0;
+    }
+    if (pin_escapes >= kPinEscapes || !recovery.start_reverse(t)) return false;
+    if (pin_escapes == 0) pin_spot = pose.position();
+    ++pin_escapes;
+    pin_pending = true;
+    return true;
+  }
+  std::string backed_out() const {
+    if (pin_escapes == 0) return "";
+    return ", also after backing out " + std::to_string(pin_escapes) +
+           (pin_escapes == 1 ? " time" : " times");
+  }
+  static constexpr int kPinEscapes = 3;
+  int pin_escapes{0};
+  Vec2 pin_spot{0.0, 0.0};
+  bool pin_pending{false};  // search again once the reverse out of a pin is over
 
   // The local planner's target without a refined path: the current way-point (the goal
   // when D* Lite has none).
@@ -309,10 +348,10 @@ struct NavigatorCore::Impl {
   void refine() {
     if (!refined.active() || status != NavStatus::Running) return;
     if (footprint_only) {
-      if (!search_to_goal()) {
+      if (!search_to_goal() && !back_out_of_pin()) {
         status = NavStatus::NoPath;
         reason = "no path for the chair's footprint from " + where() + " to the goal (" +
-                 refined.last().reason + ")";
+                 refined.last().reason + backed_out() + ")";
       }
     } else if (!global.path().empty()) {
       search_ahead();
@@ -465,7 +504,8 @@ struct NavigatorCore::Impl {
           refine();
           out.global_time += seconds_since(t1);
         }
-        recovery.end(t);
+        // (A search pinned where the chair stands has started a reverse instead.)
+        if (recovery.active() == RecoveryKind::Replan) recovery.end(t);
         if (status != NavStatus::Running) {
           out.status = status;
           return out;
@@ -506,6 +546,16 @@ struct NavigatorCore::Impl {
       // 4a. A recovery drives: its own collision checks, the chair's limits.
       kind = recovery.active();
       cmd = limited_recovery(rc);
+    } else if (pin_pending) {
+      // Backed out of a pin (or could not): plan and search again from here, standing still.
+      pin_pending = false;
+      const auto t1 = Clock::now();
+      if (global.planning()) replan();
+      refine();
+      out.global_time += seconds_since(t1);
+      kind = RecoveryKind::Replan;
+      cmd = limited_recovery({0.0, 0.0});
+      out.status = status;
     } else {
       // 4b. The local planner toward the current way-point, among the perceived obstacles;
       // the chair's limits, then the bumper.
@@ -542,6 +592,10 @@ struct NavigatorCore::Impl {
       cmd = unicycle.limit(desired, last_command, params.dt);
       if (params.smooth_velocity)
         cmd = unicycle.clamp(smoother.smooth(cmd, last_command, params.dt));
+      if (how.track && !ref.pivot && params.tight_guard) {
+        cmd = keep_clear(map.perceived(), footprint, unicycle, pose, cmd, last_command, params.dt,
+                         params.integration);
+      }
       if (params.safety_stop) {
         const SafetyStopResult r = safety_stop(map.perceived(), footprint, unicycle, pose, cmd,
                                                params.dt, params.integration);
@@ -580,10 +634,18 @@ struct NavigatorCore::Impl {
   Command comfortable(const Command& c) const {
     const double a = params.tight_acceleration;
     const double dv = a * params.dt;
+    // The turn rate ramps at tight_turn_acceleration while the chair drives on (a_n = v w jumps
+    // with w: the local planner's last w and the tracker's first differed by 0.66 rad/s at
+    // 0.45 m/s in the depot, 2.8 m/s^3 of normal jerk in one step).
+    auto ramped = [&](double w) {
+      if (last_command.v <= 0.0 || !std::isfinite(params.tight_turn_acceleration)) return w;
+      const double dw = params.tight_turn_acceleration * params.dt;
+      return std::clamp(w, last_command.w - dw, last_command.w + dw);
+    };
     if (c.v <= 0.0) {
       if (last_command.v <= dv) return c;
       const double v = last_command.v - dv;
-      return {v, std::clamp(c.w, -a / v, a / v)};
+      return {v, ramped(std::clamp(c.w, -a / v, a / v))};
     }
     const double lo = last_command.v - dv, hi = std::max(last_command.v, 0.0) + dv;
     double v = std::clamp(c.v, lo, hi);
@@ -592,7 +654,7 @@ struct NavigatorCore::Impl {
       const double cap = std::min(std::sqrt(a / kappa), params.limits.max_angular_velocity / kappa);
       v = std::min(v, std::max(c.v, cap));
     }
-    return {v, c.w * (v / c.v)};
+    return {v, ramped(c.w * (v / c.v))};
   }
   std::size_t pivot_retry_{static_cast<std::size_t>(-1)};  // searches() after the last retry
 
@@ -650,22 +712,26 @@ struct NavigatorCore::Impl {
 
   // Room for the chair to turn by `turn` [rad] (signed) where it stands: the exact outline
   // against the perceived obstacles (the bumper's world; the search's raster is a cell coarser),
-  // at poses close enough apart that each keeping 1 cm clear proves the sweep (no point moves
-  // 2 cm between two); where it stands it need only be free (it may turn away from a wall). An
-  // approved turn stays approved while the chair makes it at that spot.
+  // at poses close enough apart that each keeping a margin proves the sweep (no point moves
+  // twice the margin between two); where it stands it need only be free (it may turn away from
+  // a wall). An approved turn stays approved while the chair makes it at that spot.
   bool pivot_clear(double turn) {
     // The rest of an approved turn was part of the sweep checked (the heading moved along it).
     const bool same =
         approved_search_ == refined.searches() && (pose.position() - approved_at_).norm() < 0.01 &&
         turn * approved_turn_ > 0.0 && std::abs(turn) <= std::abs(approved_turn_) + 1e-9;
     if (same) return true;
-    constexpr double kMargin = 0.01;
     const World& world = map.perceived();
-    const bool free = turn_sweeps_free(
-        pose, turn, footprint.bounding_radius(), kMargin,
-        [&](const Pose2& q) { return !world.collides(footprint, q); },
-        [&](const Pose2& q) { return world.clearance(footprint, q) > kMargin; });
-    if (!free) return false;
+    auto sweeps_free = [&](double margin) {
+      return turn_sweeps_free(
+          pose, turn, footprint.bounding_radius(), margin,
+          [&](const Pose2& q) { return !world.collides(footprint, q); },
+          [&](const Pose2& q) { return world.clearance(footprint, q) > margin; });
+    };
+    // 1 cm, else 4 mm (more poses, the same proof): the search may have planned the turn at its
+    // escape_margin (5 mm on its raster, which blocks at least what the perceived world does),
+    // and a refused pivot holds the chair at its spot (clutter-200/175: 9.9 mm at 0.2 rad).
+    if (!sweeps_free(0.01) && !sweeps_free(0.004)) return false;
     approved_search_ = refined.searches();
     approved_at_ = pose.position();
     approved_turn_ = turn;

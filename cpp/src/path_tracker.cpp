@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "chairnav/errors.hpp"
+#include "planner_support.hpp"
 
 namespace chairnav {
 
@@ -14,6 +15,47 @@ void TrackerParams::validate() const {
   require_positive(approach, "tight approach");
   require_non_negative(min_speed, "tight min_speed");
   require_positive(turn_rate, "tight turn_rate");
+}
+
+void TrackGuard::validate() const {
+  require_non_negative(margin, "guard margin");
+  require_positive(horizon, "guard horizon");
+  require_non_negative(turn_range, "guard turn_range");
+  require_positive(turn_step, "guard turn_step");
+}
+
+Command keep_clear(const World& perceived, const Footprint& footprint, const Unicycle& unicycle,
+                   const Pose2& pose, const Command& command, const Command& last, double dt,
+                   Integration integration, const TrackGuard& guard, bool* changed) {
+  if (changed) *changed = false;
+  if (command.v <= 0.0) return command;
+  // A chair already closer than the margin must not come closer still; it may keep its distance.
+  const double now = perceived.clearance(footprint, pose);
+  if (now <= 0.0) return command;  // in contact with a coarse cell: only the bumper can judge
+  const double need = detail::effective_margin(guard.margin, now);
+  const int steps = std::max(1, static_cast<int>(std::ceil(guard.horizon / dt - 1e-9)));
+  auto keeps_clear = [&](const Command& c) {
+    Pose2 q = pose;
+    for (int i = 0; i < steps; ++i) {
+      q = unicycle.step(q, c, dt, integration);
+      if (perceived.clearance(footprint, q) < need) return false;
+    }
+    return true;
+  };
+  if (keeps_clear(command)) return command;
+  const int n = static_cast<int>(std::floor(guard.turn_range / guard.turn_step + 1e-9));
+  for (const double v : {command.v, 0.5 * command.v}) {
+    for (int k = (v == command.v ? 1 : 0); k <= n; ++k) {
+      for (const double sign : {1.0, -1.0}) {
+        if (k == 0 && sign < 0.0) continue;
+        const Command c = unicycle.limit({v, command.w + sign * k * guard.turn_step}, last, dt);
+        if (c.v <= 0.0 || !keeps_clear(c)) continue;
+        if (changed) *changed = true;
+        return c;
+      }
+    }
+  }
+  return command;
 }
 
 Command track_path(const Pose2& pose, const Vec2& carrot, double stop, bool turn_free,

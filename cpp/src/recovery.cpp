@@ -96,6 +96,17 @@ RecoveryKind Recovery::start(double t, const Vec2& at) {
   return kind;
 }
 
+bool Recovery::start_reverse(double t) {
+  if (!params_.enabled || !params_.allow_reverse) return false;
+  if (active_ != RecoveryKind::None) end(t);
+  active_ = RecoveryKind::Reverse;
+  started_ = t;
+  backed_ = 0.0;
+  ++count_;
+  ++tried_[static_cast<int>(RecoveryKind::Reverse)];
+  return true;
+}
+
 void Recovery::moved_to(const Vec2& at) {
   if (have_spot_ && (at - spot_).norm() > kLoopLeave) {
     have_spot_ = false;

@@ -147,18 +147,20 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
     // The raster blocks whole cells, so a chair a few centimetres from an obstacle can overlap
     // its cell, or come within the sweep margin of one: search from the nearest pose a little
     // way off that keeps the margin instead (the tracker steers back onto the path from where
-    // the chair really is).
+    // the chair really is). The nearest such pose may be pinned too (no heading bin it can
+    // pivot to keeps the margin): then the next, until one is not (each such try fails at its
+    // roots, at once).
     const double margin = search_.params().sweep_margin;
+    bool tried = false;
     for (double d : {0.03, 0.06, 0.1, 0.15}) {
-      bool found = false;
-      for (int i = 0; i < 8 && !found; ++i) {
+      for (int i = 0; i < 8 && !(tried && !last_.pinned); ++i) {
         const double a = pose.theta + kPi + i * kPi / 4.0;  // straight back first
         const Pose2 from(pose.x + d * std::cos(a), pose.y + d * std::sin(a), pose.theta);
         if (search_.collides(from, margin)) continue;
         last_ = search_.plan(from, target);
-        found = true;
+        tried = true;
       }
-      if (found) break;
+      if (tried && !last_.pinned) break;
     }
   }
   if (!last_.found && last_word && last_.reason.rfind("exhausted", 0) == 0) {

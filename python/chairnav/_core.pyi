@@ -2703,7 +2703,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_heading_lead, tight_slow_ahead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_turn_acceleration, tight_heading_lead, tight_guard, tight_slow_ahead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2974,6 +2974,14 @@ class NavigatorParams:
     def tight_clearance(self, arg1: typing.Any) -> None:
         ...
     @property
+    def tight_guard(self) -> bool:
+        """
+        the tracker's commands keep the outline 5 mm clear 0.6 s ahead where a turn can
+        """
+    @tight_guard.setter
+    def tight_guard(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def tight_heading_lead(self) -> float:
         """
         the tracker pursues a point ahead of the axle, this times the footprint's length
@@ -2996,6 +3004,14 @@ class NavigatorParams:
         """
     @tight_speed.setter
     def tight_speed(self, arg1: typing.Any) -> None:
+        ...
+    @property
+    def tight_turn_acceleration(self) -> float:
+        """
+        the tracker's turn rate changes by at most this while driving on [rad/s^2]
+        """
+    @tight_turn_acceleration.setter
+    def tight_turn_acceleration(self, arg1: typing.Any) -> None:
         ...
     @property
     def track_tight(self) -> bool:
@@ -3567,6 +3583,11 @@ class FootprintPath:
         A collision-free path reaches the goal region.
         """
     @property
+    def pinned(self) -> bool:
+        """
+        Not found because of the start pose (it collides, or has no free motion).
+        """
+    @property
     def poses(self) -> numpy.typing.NDArray[numpy.float64]:
         """
         (N, 3) array of axle poses (x [m], y [m], theta [rad]), start..goal, one per motion primitive; (0, 3) when not found.
@@ -3574,7 +3595,7 @@ class FootprintPath:
     @property
     def reason(self) -> str:
         """
-        '' when found; else 'start pose collides', 'goal region has no free pose', 'exhausted: no way through' or 'expansion cap N reached'.
+        '' when found; else 'start pose collides', 'start pose has no free motion: ...', 'goal region has no free pose', 'exhausted: no way through' or 'expansion cap N reached'.
         """
 class FootprintSearch:
     """

@@ -470,6 +470,7 @@ TEST(FootprintSearch, AStartWhoseTurnToTheNearestBinsMeetsTheSweepMarginEscapesT
   const FootprintPath none = stuck.plan(start, goal);
   EXPECT_EQ(none.reason,
             "start pose has no free motion: obstacles within sweep_margin of the footprint");
+  EXPECT_TRUE(none.pinned);
   FootprintSearch search(fp);
   search.set_grid(g);
   const FootprintPath path = search.plan(start, goal);
@@ -629,6 +630,11 @@ TEST(FootprintSearch, CollidingStartAndBlockedGoalAreReasons) {
   EXPECT_EQ(search.plan({-3.0, 1.3, 0.0}, {4.5, 4.0}).reason, "start pose collides");
   EXPECT_EQ(search.plan({1.5, 1.3, 0.0}, {0.2, 5.8}).reason, "goal region has no free pose");
   EXPECT_EQ(search.plan({1.5, 1.3, 0.0}, {40.0, 2.0}).reason, "goal region has no free pose");
+  // Only the start's verdicts are about where the search starts (what a navigator may back out
+  // of).
+  EXPECT_TRUE(search.plan({1.5, 0.6, 0.0}, {4.5, 4.0}).pinned);
+  EXPECT_FALSE(search.plan({1.5, 1.3, 0.0}, {0.2, 5.8}).pinned);
+  EXPECT_FALSE(search.plan({1.5, 1.3, 0.0}, {4.5, 4.0}).pinned);
 }
 
 TEST(FootprintSearch, CallerHeuristicIsUsed) {

@@ -178,6 +178,39 @@ TEST(Recovery, WithoutATrajectoryToBackAlongItBacksStraightUp) {
   EXPECT_LT(pose.x, start.x);
 }
 
+TEST(Recovery, AReverseOutsideTheCycleIsCountedAndLeavesTheCycleAlone) {
+  // A chair pinned where it stands backs up at once (start_reverse), outside the cycle: the
+  // next stall still starts with a re-plan, and the reverse counts as one.
+  const Footprint chair = Footprint::rectangle();
+  std::vector<Vec2> past;
+  for (int k = 0; k <= 40; ++k) past.emplace_back(0.05 * k, 0.0);
+  Recovery r(params(), chair, kDt);
+  ASSERT_TRUE(r.start_reverse(1.0));
+  EXPECT_EQ(r.active(), RecoveryKind::Reverse);
+  Pose2 pose(2.0, 0.0, 0.0);
+  Command c;
+  int steps = 0;
+  while (r.command(pose, Vec2(5.0, 0.0), past, World{}, 1.0 + 0.1 * steps, c)) {
+    EXPECT_DOUBLE_EQ(c.v, -0.2);
+    pose = Unicycle::step_exact(pose, c.v, c.w, kDt);
+    ASSERT_LT(++steps, 100);
+  }
+  // The whole reverse_distance back, to within the 5 cm at which it has reached its target.
+  EXPECT_GT(2.0 - pose.x, params().reverse_distance - 0.05);
+  EXPECT_LE(2.0 - pose.x, params().reverse_distance + 1e-9);
+  EXPECT_EQ(r.count(), 1);
+  EXPECT_EQ(r.reversals(), 1);
+  EXPECT_EQ(r.summary(), "0 re-plans, 0 pivots, 1 reverse, 0 waits");
+  EXPECT_EQ(r.start(20.0), RecoveryKind::Replan);
+  // Off: nothing starts.
+  RecoveryParams no_reverse = params();
+  no_reverse.allow_reverse = false;
+  Recovery off(no_reverse, chair, kDt);
+  EXPECT_FALSE(off.start_reverse(1.0));
+  EXPECT_EQ(off.active(), RecoveryKind::None);
+  EXPECT_EQ(off.count(), 0);
+}
+
 TEST(Recovery, BadLimitsNameTheField) {
   RecoveryParams p = params();
   p.reverse_speed = 0.5;

@@ -140,15 +140,23 @@ def test_paper_scenarios_band_at_most_a_third_and_path_no_longer(name):
 
 
 def test_slowing_before_a_tight_passage_removes_the_brake_at_the_handover():
-    """Small house: the tracker took over at 0.8 m/s and braked to 0.5 m/s in one step."""
+    """Small house: the tracker took over at 0.8 m/s and braked to 0.5 m/s in one step. Since
+    the tracker's turn rate ramps (tight_turn_acceleration) its lateral cap no longer cuts the
+    speed at the hand-over either: each of the two alone removes the hard brake."""
     scn = cn.load_scenario("small-house")
+    inf = float("inf")
     slow = cn.simulate(scn, "pso", seed=0)
-    late = cn.simulate(scn, "pso", seed=0, navigator={"tight_slow_ahead": 0.0})
-    assert slow.status == late.status == "reached"
+    late = cn.simulate(scn, "pso", seed=0,
+                       navigator={"tight_slow_ahead": 0.0, "tight_turn_acceleration": inf})
+    slow_only = cn.simulate(scn, "pso", seed=0, navigator={"tight_turn_acceleration": inf})
+    ramp_only = cn.simulate(scn, "pso", seed=0, navigator={"tight_slow_ahead": 0.0})
+    runs = (slow, late, slow_only, ramp_only)
+    assert all(r.status == "reached" for r in runs)
     dv = lambda r: float(np.max(-np.diff(r.v)))  # noqa: E731 - the hardest braking step [m/s]
     assert dv(late) > 0.2
-    assert dv(slow) < dv(late)
-    assert slow.metrics["discomfort"] < late.metrics["discomfort"]
+    assert max(dv(slow), dv(slow_only), dv(ramp_only)) < 0.15
+    assert max(r.metrics["discomfort"] for r in (slow, slow_only, ramp_only)) < (
+        late.metrics["discomfort"])
 
 
 def test_a_disc_chair_weaves_a_slalom_of_posts_with_every_planner():

@@ -46,8 +46,11 @@ def test_the_tracker_turns_the_chair_to_the_paths_heading_in_a_door():
     assert run.metrics["recoveries"] == 0 and run.metrics["safety_stops"] == 0
     # Without the lead the bumper holds the chair against the jamb. (It gets through in the end:
     # failed searches are retried as the chair moves, and since the chair slows before the door
-    # (tight_slow_ahead) that costs it no time any more: 20.5 s against 21.3 s.)
-    axle_only = cn.simulate(scn, planner="pso", seed=0, start=start, tight_heading_lead=0.0)
+    # (tight_slow_ahead) that costs it no time any more.) The tracker's turn ramp and its guard,
+    # which came later, each keep the lead-less chair off the jamb too (4.3 and 0.7 cm), so they
+    # are off here.
+    axle_only = cn.simulate(scn, planner="pso", seed=0, start=start, tight_heading_lead=0.0,
+                            tight_guard=False, tight_turn_acceleration=float("inf"))
     assert axle_only.metrics["safety_stops"] > 0
     assert axle_only.clearance.min() < 0.01  # held against the jamb
 
@@ -172,3 +175,23 @@ def test_no_path_is_not_claimed_where_only_the_sweep_margin_closes_the_way():
     run = cn.simulate(worlds.world("clutter-200/187"), planner="pso", seed=0, max_time=120)
     assert run.status == "reached", run.reason
     assert run.clearance.min() > 0.0
+
+
+def test_a_search_pinned_where_the_chair_stands_backs_out_before_no_path():
+    # clutter-200/143 (the tracker's guard and turn ramp off, as before they existed): the chair
+    # ends 1 cm from a post, and on the search's raster no heading it could turn to keeps 5 mm.
+    # That says nothing about a way to the goal: the chair backs up along its trajectory,
+    # searches again and arrives. Without reversing the run ends no_path, naming the pinned
+    # start.
+    from chairnav import worlds
+
+    scn = worlds.world("clutter-200/143")
+    before = {"tight_guard": False, "tight_turn_acceleration": float("inf")}
+    run = cn.simulate(scn, planner="pso", seed=0, max_time=120, **before)
+    assert run.status == "reached", run.reason
+    assert run.metrics["reversals"] >= 1
+    assert run.clearance.min() > 0.0
+    forward_only = cn.simulate(scn, planner="pso", seed=0, max_time=120, **before,
+                               allow_reverse_recovery=False)
+    assert forward_only.status == "no_path"
+    assert "start pose has no free motion" in forward_only.reason

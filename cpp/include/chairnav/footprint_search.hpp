@@ -75,9 +75,13 @@ struct FootprintSearchParams {
 /// What FootprintSearch::plan() found.
 struct FootprintPath {
   bool found{false};  ///< a collision-free path to the goal region exists and is in `poses`
-  /// Empty when found; otherwise one of "start pose collides", "goal region has no free pose",
-  /// "exhausted: no way through", "expansion cap N reached".
+  /// Empty when found; otherwise one of "start pose collides", "start pose has no free motion:
+  /// ...", "goal region has no free pose", "exhausted: no way through", "expansion cap N
+  /// reached".
   std::string reason;
+  /// Not found because of where the search starts ("start pose collides", "start pose has no
+  /// free motion"): a verdict about the start pose on the raster, not about a way to the goal.
+  bool pinned{false};
   /// Axle poses start..goal [m, rad]: the start, then one pose per motion primitive (a straight
   /// or arc of about `step`, or a one-bin pivot on the spot). Empty when not found.
   std::vector<Pose2> poses;

@@ -130,6 +130,10 @@ struct NavigatorParams {
   /// do (PsoParams.comfort_max_dv), except to stop: to turn on the spot it brakes at once. Its
   /// lateral acceleration v w stays within it too, unless the tracker itself asked for more.
   double tight_acceleration{0.5};
+  /// While driving on, the tracker's turn rate changes by at most this [rad/s^2] (infinity:
+  /// off), the local planners' comfort_max_dw: a_n = v w jumps with w, at the hand-over from the
+  /// local planner above all.
+  double tight_turn_acceleration{3.0};
   /// The tracker steers to its carrot shifted by l (e(path heading there) - e(chair heading)),
   /// l = tight_heading_lead times the footprint's length (a disc's diameter) [-]: a point l ahead
   /// of the axle on the chair is pursued toward the same point on the path, so the chair turns
@@ -138,6 +142,10 @@ struct NavigatorParams {
   /// 0.18 372, 0.27 373, 0.5 m for every footprint 351; the larger, the more the tracker turns
   /// (median sum |dw| 5.86, 7.24, 8.37 rad/s).
   double tight_heading_lead{0.18};
+  /// The tracker looks 0.6 s ahead (path_tracker.hpp, keep_clear): a command that would bring
+  /// the outline within 5 mm of a perceived obstacle gives way to the nearest turn rate that
+  /// does not, so that cutting a corner of its path does not end against the bumper.
+  bool tight_guard{true};
   /// Slow before a tight passage: where the refined path turns tight (as for track_tight)
   /// within tight_slow_ahead [m] but beyond the 1 m where the tracker takes over, the local
   /// planner's speed is held to sqrt(tight_speed^2 + tight_acceleration (d - 1 m)) at a

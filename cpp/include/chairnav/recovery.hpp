@@ -72,6 +72,9 @@ class Recovery {
   /// circle a cycle starts: a cycle begun 0.6 m from the last, after a reverse and a new path
   /// that counted as progress, is no way out either.
   RecoveryKind start(double t, const Vec2& at);
+  /// Starts a reverse at once, outside the cycle (the chair is pinned where it stands); false,
+  /// and nothing started, when recoveries or reversing are off. Counted as any reverse.
+  bool start_reverse(double t);
   /// Where the chair is now [m] (each control step): leaving the spot of the last cycle by more
   /// than kLoopLeave forgets it.
   void moved_to(const Vec2& at);

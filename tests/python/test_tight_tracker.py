@@ -1,0 +1,63 @@
+"""The tight-passage tracker's comfort and safety: its turn rate ramps while it drives on, and it
+looks ahead so that cutting a corner of the refined path does not end against the bumper."""
+
+import numpy as np
+import pytest
+
+import chairnav as cn
+from chairnav import worlds
+
+
+def _drive(scn, **fields):
+    """The apartment run through cn.Navigator itself: its samples() say which steps the tracker
+    drove."""
+    params = cn.NavigatorParams(dt=scn.dt, limits=scn.limits, **fields)
+    nav = cn.Navigator(scn.world, scn.bounds, scn.resolution, scn.footprint, scn.start, scn.goal,
+                       planner="pso", params=params, seed=0)
+    return nav.run(), nav.samples()
+
+
+def test_the_trackers_turn_rate_ramps_while_it_drives_on():
+    # The README's example (apartment -> bed) crosses the bedroom door on the tracker. Without
+    # the guard (which may turn harder, to keep clear), every step the tracker drives on from a
+    # moving chair changes w by at most tight_turn_acceleration * dt; off, it did not.
+    scn = cn.load_scenario("apartment", goal="bed")
+    ramp = cn.NavigatorParams().tight_turn_acceleration
+    assert ramp == 3.0
+
+    def turn_steps(**fields):
+        status, s = _drive(scn, tight_guard=False, **fields)
+        assert status == "reached"
+        v, w = s["v"], s["w"]
+        i = np.arange(1, len(v) - 1)
+        driving = np.asarray(s["tracked"], bool)[i] & (v[i - 1] > 0) & (v[i] > 0)
+        driving &= ~np.asarray(s["safety_stop"], bool)[i]
+        assert driving.sum() > 50
+        return np.abs(w[i] - w[i - 1])[driving]
+
+    assert turn_steps().max() <= ramp * scn.dt + 1e-9
+    assert turn_steps(tight_turn_acceleration=float("inf")).max() > 1.5 * ramp * scn.dt
+
+
+@pytest.mark.parametrize("value", [0.0, -1.0, float("nan")])
+def test_a_bad_turn_ramp_names_the_field(value):
+    with pytest.raises(ValueError, match="tight_turn_acceleration must be positive"):
+        cn.NavigatorParams(tight_turn_acceleration=value)
+
+
+def test_the_tracker_gives_way_where_cutting_a_corner_would_meet_the_bumper():
+    # doors-200/042: the tracker's pure pursuit cut the inside of a dip the refined path makes
+    # under a sensed obstacle, 2 cm off the path, until the bumper held the chair 0.1 mm from a
+    # sensed cell; every later command asked for the same contact and the run ended stuck. The
+    # guard (tight_guard: 0.6 s ahead, 5 mm) turns it the least that keeps clear. (The turn ramp
+    # alone also gets this chair through now: it is off here, to see the guard's part.)
+    scn = worlds.world("doors-200/042")
+    no_ramp = {"tight_turn_acceleration": float("inf")}
+    run = cn.simulate(scn, planner="pso", seed=0, max_time=120, **no_ramp)
+    assert run.status == "reached", run.reason
+    assert run.metrics["safety_stops"] == 0 and run.metrics["recoveries"] == 0
+    assert run.clearance.min() > 0.0
+    unguarded = cn.simulate(scn, planner="pso", seed=0, max_time=120, **no_ramp,
+                            tight_guard=False)
+    assert unguarded.status == "stuck"
+    assert unguarded.metrics["safety_stops"] > 0

@@ -226,7 +226,7 @@ struct NavigatorCore::Impl {
       footprint_only = true;
       return;
     }
-    if (back_out_of_pin()) return;
+    if (back_out()) return;
     status = NavStatus::NoPath;
     reason = "no path on " + from + " to the goal";
     if (refined.active()) {
@@ -242,8 +242,8 @@ struct NavigatorCore::Impl {
 
   // Before a footprint search that finds nothing ends the run no_path, the chair backs up along
   // its recent trajectory (free when it drove it) and the plan and the search run again from
-  // there (step(), pin_pending): the search's verdict can be about where the chair stands, not
-  // about a way to the goal.
+  // there (step(), back_out_pending): the search's verdict can be about where the chair stands,
+  // not about a way to the goal.
   // - Pinned: on the search's raster (cells finer than the map's, the known obstacles
   //   rasterised, every scan hit blocking its cell) the outline comes within escape_margin of a
   //   blocked cell at every heading it could turn to first. clutter-200/143 ended no_path 1 cm
@@ -251,29 +251,31 @@ struct NavigatorCore::Impl {
   // - Exhausted: the lattice has no reverse motions, so a chair that drove into a nook too
   //   narrow to turn in has no way out forward (clutter-200/175).
   // Not at the start (no trajectory to back along: an unreachable goal is no_path at once), nor
-  // when the goal region has no free pose; at most kPinEscapes times without leaving the spot
-  // of the first.
-  bool back_out_of_pin() {
+  // when the goal region has no free pose; at most kBackOuts times without leaving the spot of
+  // the first (a re-search that finds a way back to the same spot counts on), and once only
+  // for an exhausted search (a goal the sensor has found closed off mid-run is no_path after
+  // one reverse, not three).
+  bool back_out() {
     const FootprintPath& last = refined.last();
     if (last.found || past.empty() || last.reason.rfind("goal region", 0) == 0) return false;
-    if (pin_escapes > 0 && (pose.position() - pin_spot).norm() > Recovery::kLoopLeave) {
-      pin_escapes = 0;
+    if (back_outs > 0 && (pose.position() - back_out_spot).norm() > Recovery::kLoopLeave) {
+      back_outs = 0;
     }
-    if (pin_escapes >= kPinEscapes || !recovery.start_reverse(t)) return false;
-    if (pin_escapes == 0) pin_spot = pose.position();
-    ++pin_escapes;
-    pin_pending = true;
+    if (back_outs >= (last.pinned ? kBackOuts : 1) || !recovery.start_reverse(t)) return false;
+    if (back_outs == 0) back_out_spot = pose.position();
+    ++back_outs;
+    back_out_pending = true;
     return true;
   }
   std::string backed_out() const {
-    if (pin_escapes == 0) return "";
-    return ", also after backing out " + std::to_string(pin_escapes) +
-           (pin_escapes == 1 ? " time" : " times");
+    if (back_outs == 0) return "";
+    return ", also after backing out " + std::to_string(back_outs) +
+           (back_outs == 1 ? " time" : " times");
   }
-  static constexpr int kPinEscapes = 3;
-  int pin_escapes{0};
-  Vec2 pin_spot{0.0, 0.0};
-  bool pin_pending{false};  // search again once the reverse out of a pin is over
+  static constexpr int kBackOuts = 3;
+  int back_outs{0};
+  Vec2 back_out_spot{0.0, 0.0};
+  bool back_out_pending{false};  // search again once the reverse is over
 
   // The local planner's target without a refined path: the current way-point (the goal
   // when D* Lite has none).
@@ -348,7 +350,7 @@ struct NavigatorCore::Impl {
   void refine() {
     if (!refined.active() || status != NavStatus::Running) return;
     if (footprint_only) {
-      if (!search_to_goal() && !back_out_of_pin()) {
+      if (!search_to_goal() && !back_out()) {
         status = NavStatus::NoPath;
         reason = "no path for the chair's footprint from " + where() + " to the goal (" +
                  refined.last().reason + backed_out() + ")";
@@ -546,9 +548,9 @@ struct NavigatorCore::Impl {
       // 4a. A recovery drives: its own collision checks, the chair's limits.
       kind = recovery.active();
       cmd = limited_recovery(rc);
-    } else if (pin_pending) {
-      // Backed out of a pin (or could not): plan and search again from here, standing still.
-      pin_pending = false;
+    } else if (back_out_pending) {
+      // Backed out (or could not): plan and search again from here, standing still.
+      back_out_pending = false;
       const auto t1 = Clock::now();
       if (global.planning()) replan();
       refine();

@@ -22,11 +22,21 @@ void TrackGuard::validate() const {
   require_positive(horizon, "guard horizon");
   require_non_negative(turn_range, "guard turn_range");
   require_positive(turn_step, "guard turn_step");
+  // Bounded work per call: at most 100 periods of 0.1 s, 2001 turn rates.
+  if (horizon > 10.0) {
+    throw InvalidArgument("guard horizon must be at most 10 s, got " + format_number(horizon));
+  }
+  if (turn_range > 1000.0 * turn_step) {
+    throw InvalidArgument("guard turn_range must be at most 1000 turn_steps, got " +
+                          format_number(turn_range / turn_step));
+  }
 }
 
 Command keep_clear(const World& perceived, const Footprint& footprint, const Unicycle& unicycle,
                    const Pose2& pose, const Command& command, const Command& last, double dt,
                    Integration integration, const TrackGuard& guard, bool* changed) {
+  guard.validate();  // a zero step or period would never end the search below
+  require_positive(dt, "dt");
   if (changed) *changed = false;
   if (command.v <= 0.0) return command;
   // A chair already closer than the margin must not come closer still; it may keep its distance.

@@ -227,6 +227,16 @@ TEST(TrackGuard, BadParamsNameTheField) {
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("turn_step"), std::string::npos) << e.what();
   }
+  // keep_clear checks its guard and period itself: a zero step would never end its search.
+  World wall;
+  wall.add_box({1.0, 0.45}, {4.0, 0.1});
+  const Command c{0.45, 0.4};
+  EXPECT_THROW(keep_clear(wall, Footprint::rectangle(), Unicycle{}, {0.0, 0.0, 0.0}, c, c, 0.1,
+                          Integration::ExactArc, g),
+               InvalidArgument);
+  EXPECT_THROW(keep_clear(wall, Footprint::rectangle(), Unicycle{}, {0.0, 0.0, 0.0}, c, c, 0.0,
+                          Integration::ExactArc),
+               InvalidArgument);
 }
 
 }  // namespace

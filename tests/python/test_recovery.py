@@ -195,3 +195,29 @@ def test_a_search_pinned_where_the_chair_stands_backs_out_before_no_path():
                                allow_reverse_recovery=False)
     assert forward_only.status == "no_path"
     assert "start pose has no free motion" in forward_only.reason
+
+
+def test_a_goal_found_closed_off_mid_run_ends_no_path_after_one_reverse():
+    # The goal's room has one door, closed by a box the prior map lacks. When the scan finds it,
+    # D* Lite has no way and the footprint search none either; that search may be judging where
+    # the chair stands, so the chair backs up once and plans again, then says no_path, and why.
+    from chairnav import scenario as sc
+
+    walls = [((0, 4.5), (3, 0.4)), ((-1.3, 3.5), (0.4, 2.4)), ((1.3, 3.5), (0.4, 2.4)),
+             ((-0.85, 2.5), (0.5, 0.4)), ((0.85, 2.5), (0.5, 0.4))]
+    obstacles = [{"type": "box", "center": list(c), "size": list(z)} for c, z in walls]
+    obstacles.append({"type": "box", "center": [0.0, 2.5], "size": [1.2, 0.4], "known": False})
+    scn = sc.scenario_from_dict({
+        "name": "closed room", "description": "its door closed by a box the map lacks",
+        "world": {"bounds": [[-6, 6], [-6, 6]], "resolution": 0.1},
+        "obstacles": obstacles,
+        "start": {"x": 0, "y": -4, "theta": 1.5707963267948966}, "goal": [0.0, 3.5],
+        "sensor": {"max_range": 3.0},
+    })
+    run = cn.simulate(scn, planner="pso", seed=0)
+    assert run.status == "no_path"
+    assert run.reason.startswith("no path on the perceived map from")
+    assert run.reason.endswith("also after backing out 1 time)")
+    assert run.metrics["reversals"] == 1
+    assert run.metrics["reversed_distance"] <= cn.NavigatorParams().reverse_distance + 1e-9
+    assert run.clearance.min() > 0.0

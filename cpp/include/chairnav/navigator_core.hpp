@@ -166,7 +166,12 @@ struct NavigatorParams {
   // --- progress checker and recovery (recovery.hpp) --------------------------------------------
   /// No progress (moving progress_distance) for recovery_after starts a recovery, in turn:
   /// re-plan, pivot on the spot, reverse slowly along the recent trajectory, wait. Off: the
-  /// chair waits for the timeout (or progress_timeout), as before recoveries existed.
+  /// chair waits for the timeout (or progress_timeout), as before recoveries existed. Also,
+  /// before a footprint search that finds nothing ends the run no_path, the chair reverses
+  /// along its trajectory and plans again (up to 3 times where the search could not leave the
+  /// chair's pose, once where it found no way; the reason says so): the search has no reverse
+  /// motions and its raster blocks more than the real obstacles, so its verdict can be about
+  /// where the chair stands. Needs allow_reverse_recovery.
   bool recovery{true};
   double progress_distance{0.25};  ///< moving this far counts as progress [m]
   double progress_timeout{30.0};   ///< no progress for this long ends the run `stuck` [s]

@@ -48,6 +48,8 @@ struct TrackGuard {
   double horizon{0.6};  ///< the command is held this long ahead, checked every control period [s]
   double turn_range{0.6};  ///< other turn rates tried, up to this far from the command's [rad/s]
   double turn_step{0.05};  ///< in steps of this [rad/s]
+  /// Throws InvalidArgument naming the field (a horizon above 10 s or more than 1000 steps of
+  /// turn_range are refused too: the work per call stays bounded).
   void validate() const;
 };
 
@@ -57,7 +59,8 @@ struct TrackGuard {
 /// command's speed and then at half of it, each within the acceleration window around `last`);
 /// else `command` itself, the bumper having the last word. A turn on the spot (v <= 0) passes
 /// unchanged: the navigator checks that sweep itself. `changed`, if given, tells whether the
-/// command was replaced. `dt` [s] is the control period, `integration` the chair's.
+/// command was replaced. `dt` [s] is the control period, `integration` the chair's. Throws
+/// InvalidArgument for bad guard fields or a non-positive dt.
 Command keep_clear(const World& perceived, const Footprint& footprint, const Unicycle& unicycle,
                    const Pose2& pose, const Command& command, const Command& last, double dt,
                    Integration integration, const TrackGuard& guard = {}, bool* changed = nullptr);

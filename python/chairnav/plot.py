@@ -14,6 +14,7 @@ from . import _core as cn
 
 __all__ = [
     "PLANNER_COLORS",
+    "cell_centres",
     "cells_to_xy",
     "draw_map",
     "draw_run",
@@ -44,11 +45,17 @@ def _color(label: str, fallback_index: int = 0) -> str:
 
 def cells_to_xy(cells, bounds, resolution) -> np.ndarray:
     """(K, 2) (row, col) cells -> (K, 2) cell-centre (x, y) [m] for a grid over ``bounds``."""
-    cells = np.asarray(cells, dtype=float).reshape(-1, 2)
     (xmin, _), (ymin, _) = bounds
-    return np.column_stack(
-        [xmin + (cells[:, 1] + 0.5) * resolution, ymin + (cells[:, 0] + 0.5) * resolution]
-    )
+    return cell_centres(cells, (xmin, ymin), resolution)
+
+
+def cell_centres(cells, origin, resolution) -> np.ndarray:
+    """(K, 2) (row, col) cells -> (K, 2) cell-centre (x, y) [m] for a grid whose cell (0, 0) has
+    its lower-left corner at ``origin`` [m]: origin + (col + 0.5, row + 0.5) * resolution."""
+    cells = np.asarray(cells, dtype=float).reshape(-1, 2)
+    ox, oy = (float(v) for v in origin)
+    res = float(resolution)
+    return np.column_stack([ox + (cells[:, 1] + 0.5) * res, oy + (cells[:, 0] + 0.5) * res])
 
 
 def draw_map(ax, scn, show_places: bool = True, show_grid: bool = False):

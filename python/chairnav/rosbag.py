@@ -317,10 +317,9 @@ def _plan_points(cells_or_points: np.ndarray, grid: Any, kind: str) -> np.ndarra
     a = np.asarray(cells_or_points, dtype=np.float64).reshape(-1, 2)
     if kind == "waypoints":
         return a
-    ox, oy = (float(v) for v in grid.origin)
-    res = float(grid.resolution)
-    # Cells are (row, col); the centre of (r, c) is origin + (c + 0.5, r + 0.5) * resolution.
-    return np.column_stack((ox + (a[:, 1] + 0.5) * res, oy + (a[:, 0] + 0.5) * res))
+    from .plot import cell_centres  # numpy only: matplotlib is imported where it draws
+
+    return cell_centres(a, grid.origin, grid.resolution)
 
 
 def _map_data(grid: Any) -> np.ndarray:

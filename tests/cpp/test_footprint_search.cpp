@@ -553,22 +553,8 @@ TEST(FootprintSearch, APlanAtTheEscapeMarginPassesAGapTheSweepMarginCloses) {
   EXPECT_FALSE(search.plan_tight(start, {3.4, 1.0}).found);
 }
 
-// A 6 x 3 m room (walls 0.1 m thick) with a wall across x in [2.9, 3.1] leaving y in
-// (1.11, 1.89) open: a 0.78 m gap whose edges lie just past the 0.05 m cell edges at 1.10 and
-// 1.90, so that the 0.05 m raster closes it to 0.70 m, the 0.025 m raster only to 0.75 m.
-World gap_world() {
-  World w;
-  w.add_box({3.0, 0.0}, {6.0, 0.2});
-  w.add_box({3.0, 3.0}, {6.0, 0.2});
-  w.add_box({0.0, 1.5}, {0.2, 3.0});
-  w.add_box({6.0, 1.5}, {0.2, 3.0});
-  w.add_box({3.0, 0.555}, {0.2, 1.11});
-  w.add_box({3.0, 2.445}, {0.2, 1.11});
-  return w;
-}
-
 TEST(FootprintSearch, AFinerCollisionRasterPassesAGapTheMapsRasterCloses) {
-  const World w = gap_world();
+  const World w = testing::gap_world();
   const Aabb2 bounds{{0.0, 0.0}, {6.0, 3.0}};
   const Pose2 start(0.8, 1.5, 0.0);
   const Vec2 goal(5.2, 1.5);

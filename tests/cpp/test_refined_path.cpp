@@ -14,6 +14,7 @@
 #include "chairnav/refined_path.hpp"
 #include "chairnav/sensor.hpp"
 #include "chairnav/world.hpp"
+#include "test_support.hpp"
 
 namespace chairnav {
 namespace {
@@ -110,21 +111,9 @@ TEST(RefinedPath, AFailedSearchIsTriedAgainOnceTheChairHasMovedOn) {
   EXPECT_FALSE(refined.needs_refresh({backed.x - 1.0, 1.5, 0.0}));
 }
 
-// The wall of wall_with_gap as obstacles: open in y in (1.11, 1.89), a 0.78 m gap that the
-// 0.05 m raster closes to 0.70 m (its edges lie just past cell edges) and 0.025 m to 0.75 m.
-World gap_world() {
-  World w;
-  w.add_box({3.0, 0.0}, {6.0, 0.1});
-  w.add_box({3.0, 3.0}, {6.0, 0.1});
-  w.add_box({0.0, 1.5}, {0.1, 3.0});
-  w.add_box({6.0, 1.5}, {0.1, 3.0});
-  w.add_box({3.0, 0.555}, {0.2, 1.11});
-  w.add_box({3.0, 2.445}, {0.2, 1.11});
-  return w;
-}
-
+// gap_world (test_support.hpp) is wall_with_gap as obstacles.
 TEST(RefinedPath, TheKnownObstaclesRasterisedFinerPassAGapThePriorCloses) {
-  const World w = gap_world();
+  const World w = testing::gap_world(0.1);
   const OccupancyGrid prior = OccupancyGrid::from_world(w, {{0.0, 0.0}, {6.0, 3.0}}, 0.05);
   const Pose2 start(0.8, 1.5, 0.0);
   RefinementParams p;

@@ -62,4 +62,18 @@ inline World random_obstacles(std::mt19937& rng, int n, double half, const Vec2&
   return w;
 }
 
+/// A 6 x 3 m room (outer walls `wall` [m] thick) with a wall across x in [2.9, 3.1] leaving y
+/// in (1.11, 1.89) open: a 0.78 m gap whose edges lie just past the 0.05 m cell edges at 1.10
+/// and 1.90, so that the 0.05 m raster closes it to 0.70 m, the 0.025 m raster only to 0.75 m.
+inline World gap_world(double wall = 0.2) {
+  World w;
+  w.add_box({3.0, 0.0}, {6.0, wall});
+  w.add_box({3.0, 3.0}, {6.0, wall});
+  w.add_box({0.0, 1.5}, {wall, 3.0});
+  w.add_box({6.0, 1.5}, {wall, 3.0});
+  w.add_box({3.0, 0.555}, {0.2, 1.11});
+  w.add_box({3.0, 2.445}, {0.2, 1.11});
+  return w;
+}
+
 }  // namespace chairnav::testing

@@ -58,3 +58,14 @@ def test_figures_draw_outlines_and_their_own_time_axes():
     fig = plot.figure_omega([short, long], ["pso", "dwa"])
     assert fig.axes[0].get_xlim() == (0.0, 10.0)  # not squeezed by the 300 s run
     assert fig.axes[1].get_xlim() == (0.0, 300.0)
+
+
+def test_cell_centres_are_origin_plus_half_a_cell_past_the_index():
+    from chairnav import plot
+
+    xy = plot.cell_centres([(0, 0), (2, 3), (5, 1)], (-1.0, 4.0), 0.25)
+    np.testing.assert_allclose(xy, [(-0.875, 4.125), (-0.125, 4.625), (-0.625, 5.375)])
+    # cells_to_xy is the same over bounds whose lower corner is that origin.
+    np.testing.assert_array_equal(
+        plot.cells_to_xy([(2, 3)], ((-1.0, 9.0), (4.0, 8.0)), 0.25), xy[1:2])
+    assert plot.cell_centres(np.zeros((0, 2)), (0.0, 0.0), 1.0).shape == (0, 2)

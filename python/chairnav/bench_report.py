@@ -19,7 +19,7 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from .bench import BenchError, load_results, read_manifest
+from .bench_store import BenchError, load_results, read_manifest
 
 __all__ = ["bootstrap_rate", "group_label", "pareto_front", "rate_table", "write_report"]
 

@@ -143,7 +143,7 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
   for (std::size_t k = end; k + 1 < path.size(); ++k) tail_ += (path[k + 1] - path[k]).norm();
   ++searches_;
   last_ = search_.plan(pose, target);
-  if (!last_.found && last_.reason.rfind("start pose", 0) == 0) {
+  if (last_.pinned) {
     // The raster blocks whole cells, so a chair a few centimetres from an obstacle can overlap
     // its cell, or come within the sweep margin of one: search from the nearest pose a little
     // way off that keeps the margin instead (the tracker steers back onto the path from where
@@ -151,17 +151,17 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
     // pivot to keeps the margin): then the next, until one is not (each such try fails at its
     // roots, at once).
     const double margin = search_.params().sweep_margin;
-    bool tried = false;
-    for (double d : {0.03, 0.06, 0.1, 0.15}) {
-      for (int i = 0; i < 8 && !(tried && !last_.pinned); ++i) {
-        const double a = pose.theta + kPi + i * kPi / 4.0;  // straight back first
-        const Pose2 from(pose.x + d * std::cos(a), pose.y + d * std::sin(a), pose.theta);
-        if (search_.collides(from, margin)) continue;
-        last_ = search_.plan(from, target);
-        tried = true;
+    [&] {
+      for (double d : {0.03, 0.06, 0.1, 0.15}) {
+        for (int i = 0; i < 8; ++i) {
+          const double a = pose.theta + kPi + i * kPi / 4.0;  // straight back first
+          const Pose2 from(pose.x + d * std::cos(a), pose.y + d * std::sin(a), pose.theta);
+          if (search_.collides(from, margin)) continue;
+          last_ = search_.plan(from, target);
+          if (!last_.pinned) return;
+        }
       }
-      if (tried && !last_.pinned) break;
-    }
+    }();
   }
   if (!last_.found && last_word && last_.reason.rfind("exhausted", 0) == 0) {
     last_ = search_.plan_tight(pose, target);

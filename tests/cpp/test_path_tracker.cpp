@@ -210,7 +210,25 @@ TEST(TrackGuard, TurnsOnTheSpotContactAndTheAccelerationWindow) {
   const Command touching =
       keep_clear(wall, fp, Unicycle{}, {0.0, 0.06, 0.0}, c, c, 0.1, Integration::ExactArc);
   EXPECT_EQ(touching.w, c.w);
-  // With alpha_max, every candidate lies in the window around the last command.
+  // With alpha_max, every candidate lies in the window around the last command: a window that
+  // reaches the turn the unbounded chair takes gives that turn, one short of it leaves nothing
+  // clear there (not even at half speed, toward this wall), and the command stands.
+  bool changed = false;
+  const Command free = keep_clear(wall, fp, Unicycle{}, {0.0, 0.0, 0.0}, c, c, 0.1,
+                                  Integration::ExactArc, {}, &changed);
+  ASSERT_TRUE(changed);
+  ASSERT_GT(std::abs(free.w - c.w), 0.1);
+  UnicycleLimits reach, short_of;
+  reach.max_angular_acceleration = (std::abs(free.w - c.w) + 1e-9) / 0.1;
+  short_of.max_angular_acceleration = 0.8 * std::abs(free.w - c.w) / 0.1;
+  const Command reached = keep_clear(wall, fp, Unicycle(reach), {0.0, 0.0, 0.0}, c, c, 0.1,
+                                     Integration::ExactArc, {}, &changed);
+  EXPECT_TRUE(changed);
+  EXPECT_NEAR(reached.w, free.w, 1e-9);
+  const Command held = keep_clear(wall, fp, Unicycle(short_of), {0.0, 0.0, 0.0}, c, c, 0.1,
+                                  Integration::ExactArc, {}, &changed);
+  EXPECT_FALSE(changed);
+  EXPECT_EQ(held.w, c.w);
   UnicycleLimits lim;
   lim.max_angular_acceleration = 1.0;  // 0.1 rad/s per step
   const Command out =

@@ -11,12 +11,11 @@ what the stack would have decided at each recorded state.
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import shutil
 import tempfile
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple, Union
+from typing import Any, List, Optional, Tuple, Union
 
 import numpy as np
 

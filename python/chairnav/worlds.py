@@ -457,7 +457,7 @@ def _rooms(rng):
         elif rng.random() < 0.33:
             doors.add(k)
     for k, (a, c) in enumerate(edges):
-        (i, j), (i2, j2) = a, c
+        (i, j), (i2, _) = a, c
         if i2 != i:  # vertical wall at x = xs[i+1] - t/2, spanning room row j
             x = float(xs[i + 1]) - t / 2
             y0, y1 = float(ys[j]), float(ys[j + 1]) - t

@@ -4,7 +4,6 @@ import pathlib
 import subprocess
 import sys
 
-import pytest
 
 STUB = pathlib.Path(__file__).parents[2] / "python" / "chairnav" / "_core.pyi"
 

@@ -526,9 +526,12 @@ struct NavigatorCore::Impl {
     // cannot loop where every new path's way left counts as progress.
     if (how.ref.pivot) {
       pivot_spot = how.ref.carrot;
+      pivot_end = how.ref.pivot_end;
+      pivot_search = refined.searches();
       pivoting = true;
     } else if (pivoting) {
       pivoting = false;
+      if (refined.searches() == pivot_search) refined.pivot_made(pivot_end);
       const Vec2 offset = pose.position() - pivot_spot;
       if (offset.norm() > kPivotOffSpot && refined.valid() &&
           recovery.active() == RecoveryKind::None &&
@@ -565,6 +568,11 @@ struct NavigatorCore::Impl {
       Command desired;
       if (ref.pivot) {
         desired = pivot_command(ref.turn);
+      } else if (how.creep > 0.0) {
+        // Straight on to the pivot's spot, slowing to stop on it (see Steer::creep).
+        const double v = std::min({std::max(tracker.min_speed, tracker.approach * how.creep),
+                                   how.creep / params.dt, tracker.speed});
+        desired = comfortable({v, 0.0});
       } else if (how.track) {
         // Room to turn toward the carrot on the spot is looked up only when the tracker would.
         Vec2 aim = target;
@@ -618,6 +626,8 @@ struct NavigatorCore::Impl {
   RecoveryKind last_recovery{RecoveryKind::None};
   bool pivoting{false};       // the last step pivoted where the path does
   Vec2 pivot_spot{0.0, 0.0};  // the path's pivot spot then [m]
+  std::size_t pivot_end{0};   // and the index of its last pose on the path,
+  std::size_t pivot_search{static_cast<std::size_t>(-1)};  // of the path of that search
   // Where the last search after an off-spot pivot ran [m] (none yet: infinitely far).
   Vec2 researched_at{std::numeric_limits<double>::infinity(),
                      std::numeric_limits<double>::infinity()};
@@ -670,6 +680,12 @@ struct NavigatorCore::Impl {
     bool track{false};
     // The local planner's top speed before a tight passage (tight_slow_ahead) [m/s].
     double speed_cap{std::numeric_limits<double>::infinity()};
+    // > 0: the pivot's spot lies this far ahead of the axle [m], and the chair drives straight
+    // on to it before it turns. A pivot made short of its spot leaves the chair beside the
+    // path after it, where the path may pass an obstacle too close; the search from there then
+    // often undoes the turn (tb3 sandbox, west -> north-west: 9 cm short, the new path turned
+    // back left by 0.25 rad and pivoted right again, 1.7 s and 2.9 rad/s of Sigma|dw| more).
+    double creep{0.0};
   };
   static constexpr double kTightAhead = 1.0;  // [m] the tracker takes over this far before
   Steer steer() {
@@ -698,6 +714,12 @@ struct NavigatorCore::Impl {
       if (attempt > 0) refined.locate(pose);  // a new path
       out.ref = refined.reference(pose, tight ? tracker.lookahead : refined.params().lookahead);
       out.track = tight;
+      if (out.ref.pivot && approach_pivot(out.ref.carrot)) {
+        out.ref.pivot = false;
+        out.track = true;
+        out.creep = (out.ref.carrot - pose.position()).dot(heading_of(pose));
+        return out;
+      }
       if (!out.ref.pivot || pivot_clear(out.ref.turn)) return out;
       if (attempt > 0 || pivot_retry_ == refined.searches()) break;
       refine();
@@ -711,6 +733,36 @@ struct NavigatorCore::Impl {
     out.ref.pivot = false;
     return out;
   }
+
+  static Vec2 heading_of(const Pose2& p) { return {std::cos(p.theta), std::sin(p.theta)}; }
+
+  // Whether to drive on to the pivot at `spot` before turning: it lies more than kPivotOffSpot
+  // ahead, the path after it moved by the chair's offset from it does not keep clear (the test
+  // that would search again after the turn), and every step since the chair reached pivot_reach
+  // came closer (a chair held by the guard or the bumper turns where it stands). Once the chair
+  // turns at a spot it does not drive on again there.
+  bool approach_pivot(const Vec2& spot) {
+    if ((spot - turn_at_).norm() < 1e-6) return false;
+    const Vec2 offset = pose.position() - spot;
+    const double ahead = -offset.dot(heading_of(pose));
+    const bool same = (spot - creep_spot_).norm() < 1e-6 && t - creep_t_ <= 1.5 * params.dt;
+    if (same && t == creep_t_) return true;  // asked again this step (a search since): as then
+    const bool closer = !same || ahead < creep_ahead_ - 1e-3;
+    creep_spot_ = spot;
+    creep_t_ = t;
+    creep_ahead_ = ahead;
+    if (!closer || ahead <= kPivotOffSpot || offset.norm() <= kPivotOffSpot ||
+        refined.shifted_clear(offset, kPivotCheckAhead, kPivotCheckMargin)) {
+      turn_at_ = spot;
+      return false;
+    }
+    return true;
+  }
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  Vec2 turn_at_{kInf, kInf};     // the spot the chair last chose to turn at [m]
+  Vec2 creep_spot_{kInf, kInf};  // the last approach_pivot's spot [m], time [s] and ahead [m]
+  double creep_t_{-kInf};
+  double creep_ahead_{kInf};
 
   // Room for the chair to turn by `turn` [rad] (signed) where it stands: the exact outline
   // against the perceived obstacles (the bumper's world; the search's raster is a cell coarser),

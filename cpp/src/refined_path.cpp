@@ -170,6 +170,7 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
   failed_ = !valid_;
   if (failed_) failed_at_ = pose;
   near_ = 0;
+  pivoted_ = kNone;
   along_.assign(last_.poses.size(), 0.0);
   turned_.assign(last_.poses.size(), 0.0);
   for (std::size_t k = 1; k < last_.poses.size(); ++k) {
@@ -288,13 +289,15 @@ PathReference RefinedPath::reference(const Pose2& pose, double lookahead) const 
       turn += std::abs(d);
       if (j >= from) left += d;
     }
-    if (turn >= params_.pivot_threshold && std::abs(left) > params_.pivot_done) {
+    const bool made = pivoted_ != kNone && last <= pivoted_;
+    if (turn >= params_.pivot_threshold && std::abs(left) > params_.pivot_done && !made) {
       ref.carrot = poses[k].position();
       ref.carrot_heading = poses[k].theta;
       ref.stop = (p - ref.carrot).norm();
       ref.pivot_distance = ref.stop;
       if (ref.stop <= params_.pivot_reach) {
         ref.pivot = true;
+        ref.pivot_end = last;
         ref.heading = poses[last].theta;
         ref.turn = left;
       }

@@ -648,9 +648,8 @@ TEST(Navigator, TracksTheFootprintPathThroughATightDoor) {
   for (const NavSample& s : nav.samples()) EXPECT_GT(s.clearance, 0.0);
   // A passenger's ride (the chair's own limits are unbounded here): while tracking, the speed
   // changes by at most tight_acceleration per second, or drops to 0 from a crawl to turn on the
-  // spot (the approach to a pivot: 0.8/s times the 0.1 m pivot reach, a step before; or, at
-  // most 0.15 m/s, three steps after a pivot that ended within pivot_done of the path's heading
-  // the path pivots once more by the 0.05 rad left, as here since the turn rate ramps), or
+  // spot (the approach to a pivot: 0.8/s times the 0.1 m pivot reach, a step before; a pivot
+  // made is not made again when the heading drifts after it, RefinedPath::pivot_made), or
   // faster only to keep the lateral acceleration v w within tight_acceleration on a sharp arc.
   const NavigatorParams p = fine_params();
   const double a = p.tight_acceleration, dv = a * p.dt;
@@ -662,7 +661,7 @@ TEST(Navigator, TracksTheFootprintPathThroughATightDoor) {
     const double change = c.v - s[k - 1].command.v;
     if (c.v == 0.0) {
       stops += s[k - 1].command.v > 0.0;
-      EXPECT_LE(s[k - 1].command.v, 0.15 + 1e-12) << k;
+      EXPECT_LE(s[k - 1].command.v, 0.1 + 1e-12) << k;
     } else if (std::abs(change) > dv + 1e-12) {
       ++sharp;
       EXPECT_LT(change, 0.0) << k;

@@ -217,6 +217,41 @@ TEST(RefinedPath, APivotOnThePathIsMadeWhereThePathMakesIt) {
   EXPECT_LT(refined.remaining(), before - 0.3 * 0.5 * std::abs(ref.turn) + 1e-9);
 }
 
+TEST(RefinedPath, APivotMadeIsNotMadeAgainWhenTheHeadingDriftsAfterIt) {
+  const OccupancyGrid g = wall_with_gap(0.9);
+  RefinedPath refined(Footprint::rectangle(), g, {});
+  const Pose2 start(1.0, 1.5, 3.0);
+  ASSERT_TRUE(refined.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
+  const PathReference ref = refined.follow(start);
+  ASSERT_TRUE(ref.pivot);
+  ASSERT_LT(ref.pivot_end, refined.poses().size());
+  EXPECT_NEAR(refined.poses()[ref.pivot_end].theta, ref.heading, 1e-12);
+  // Turned, then a step on with the heading 0.1 rad off the path's (more than pivot_done):
+  // without pivot_made the path would stop the chair to turn by that again.
+  const double drift = 0.1;
+  ASSERT_GT(drift, RefinementParams{}.pivot_done);
+  const Pose2 drifted(start.x + 0.02 * std::cos(ref.heading),
+                      start.y + 0.02 * std::sin(ref.heading), wrap_angle(ref.heading + drift));
+  RefinedPath again(Footprint::rectangle(), g, {});
+  ASSERT_TRUE(again.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
+  ASSERT_TRUE(again.follow(start).pivot);
+  const PathReference stops = again.follow(drifted);
+  EXPECT_TRUE(stops.pivot);
+  EXPECT_NEAR(stops.turn, -drift, 1e-6);
+  // Made: the carrot runs ahead along the path instead, as after a pivot that ended on heading.
+  refined.pivot_made(ref.pivot_end);
+  const PathReference on = refined.follow(drifted);
+  EXPECT_FALSE(on.pivot);
+  EXPECT_TRUE(std::isinf(on.pivot_distance));
+  EXPECT_GT((on.carrot - drifted.position()).norm(), 0.5);
+  // A new search forgets it: its pivot at the start is made again.
+  ASSERT_TRUE(refined.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
+  EXPECT_TRUE(refined.follow(start).pivot);
+  // An index past the path's end is ignored.
+  refined.pivot_made(refined.poses().size());
+  EXPECT_TRUE(refined.follow(start).pivot);
+}
+
 TEST(RefinedPath, TheWayLeftShrinksAlongThePath) {
   const OccupancyGrid g = wall_with_gap(0.9);
   RefinedPath refined(Footprint::rectangle(), g, {});

@@ -178,20 +178,19 @@ def test_no_path_is_not_claimed_where_only_the_sweep_margin_closes_the_way():
 
 
 def test_a_search_pinned_where_the_chair_stands_backs_out_before_no_path():
-    # clutter-200/143 (the tracker's guard and turn ramp off, as before they existed): the chair
-    # ends 1 cm from a post, and on the search's raster no heading it could turn to keeps 5 mm.
-    # That says nothing about a way to the goal: the chair backs up along its trajectory,
-    # searches again and arrives. Without reversing the run ends no_path, naming the pinned
-    # start.
+    # clutter-200/003: the chair ends close to a post, and on the search's raster no heading it
+    # could turn to keeps 5 mm. That says nothing about a way to the goal: the chair backs up
+    # along its trajectory, searches again and arrives. Without reversing the run ends no_path,
+    # naming the pinned start. (clutter-200/143 showed this until the chair drove on to its
+    # pivots' spots: it is no longer pinned there.)
     from chairnav import worlds
 
-    scn = worlds.world("clutter-200/143")
-    before = {"tight_guard": False, "tight_turn_acceleration": float("inf")}
-    run = cn.simulate(scn, planner="pso", seed=0, max_time=120, **before)
+    scn = worlds.world("clutter-200/003")
+    run = cn.simulate(scn, planner="pso", seed=0, max_time=120)
     assert run.status == "reached", run.reason
     assert run.metrics["reversals"] >= 1
     assert run.clearance.min() > 0.0
-    forward_only = cn.simulate(scn, planner="pso", seed=0, max_time=120, **before,
+    forward_only = cn.simulate(scn, planner="pso", seed=0, max_time=120,
                                allow_reverse_recovery=False)
     assert forward_only.status == "no_path"
     assert "start pose has no free motion" in forward_only.reason

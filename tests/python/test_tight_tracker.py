@@ -61,3 +61,20 @@ def test_the_tracker_gives_way_where_cutting_a_corner_would_meet_the_bumper():
                             tight_guard=False)
     assert unguarded.status == "stuck"
     assert unguarded.metrics["safety_stops"] > 0
+
+
+def test_the_chair_drives_on_to_a_pivots_spot_rather_than_turn_short_of_it():
+    # tb3 sandbox, west -> north-west: the path pivots right by 0.86 rad beside a pillar. The
+    # chair used to turn once its axle was within pivot_reach (0.1 m), here 9 cm short; the path
+    # after the turn, moved by that, passed the pillar too close, and the search from there
+    # turned back left by 0.25 rad and pivoted right again: two turns on the spot, 8.5 s and
+    # Sigma|dw| 5.5 rad/s. Now it drives straight on to the spot first: one turn, 7.8 s, 2.5.
+    scn = cn.load_scenario("tb3-sandbox", goal="north-west")
+    (x0, y0), (x1, y1) = scn.places["west"], scn.places["north-west"]
+    run = cn.simulate(scn, planner="pso", seed=0, start=cn.Pose2(x0, y0, np.arctan2(y1 - y0, x1 - x0)))
+    assert run.status == "reached", run.reason
+    on_spot = (run.v == 0) & (np.abs(run.w) > 0) & (np.asarray(run.recovery) == "none")
+    turns = np.flatnonzero(on_spot & ~np.r_[False, on_spot[:-1]])
+    assert len(turns) == 1
+    assert run.metrics["sum_abs_dw"] < 3.0
+    assert run.clearance.min() > 0.0

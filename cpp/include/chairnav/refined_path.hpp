@@ -59,6 +59,8 @@ struct PathReference {
   double pivot_distance{std::numeric_limits<double>::infinity()};
   /// The path's heading at the carrot [rad] (the pose it was taken from; NaN without a path).
   double carrot_heading{std::numeric_limits<double>::quiet_NaN()};
+  /// The index of the pivot's last pose on the path (when `pivot`), for RefinedPath::pivot_made.
+  std::size_t pivot_end{static_cast<std::size_t>(-1)};
 };
 
 /// A refined path and its carrot. Not thread-safe (the search reuses scratch buffers).
@@ -121,6 +123,13 @@ class RefinedPath {
   PathReference reference(const Pose2& pose, double lookahead) const;
   /// follow(pose).carrot [m].
   Vec2 carrot(const Pose2& pose) { return follow(pose).carrot; }
+  /// The chair made the pivot whose last pose is `end` (PathReference::pivot_end): reference()
+  /// passes it from now on, also when the heading drifts more than pivot_done off the path's
+  /// while the axle is still within pivot_reach of the spot (the chair would stop again to turn
+  /// by the few hundredths of a radian left). Until the next search.
+  void pivot_made(std::size_t end) {
+    if (end < last_.poses.size() && (pivoted_ == kNone || end > pivoted_)) pivoted_ = end;
+  }
   /// True when the footprint grown by `margin` [m] meets a blocked cell at a pose of the path
   /// from `behind` [m] before the pose nearest the chair (as of the last locate()) to `ahead` [m]
   /// after it: a tight passage, where the chair must keep to the path. False without a path.
@@ -167,6 +176,8 @@ class RefinedPath {
   std::vector<double> turned_;  // turning (|dtheta| summed) of each pose from the start [rad]
   double tail_{0.0};            // the D* path's length beyond the search's target [m]
   std::size_t near_{0};         // index of the pose nearest the chair, last time asked
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  std::size_t pivoted_{kNone};  // the last pose of the last pivot made (pivot_made), or kNone
   std::size_t searches_{0};
   std::vector<Cell> hit_scratch_;  // add_hits' cells (reused: no allocation per scan)
 };

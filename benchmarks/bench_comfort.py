@@ -13,7 +13,7 @@ import chairnav as cn
 
 KEYS = [("path_length", "path m", "{:6.2f}"), ("duration", "time s", "{:6.1f}"),
         ("sum_abs_dw", "S|dw|", "{:6.2f}"), ("lateral_acc_max", "a_n max", "{:6.2f}"),
-        ("linear_jerk_rms", "j_t rms", "{:6.2f}"), ("lateral_jerk_rms", "j_n rms", "{:6.2f}"),
+        ("linear_jerk_rms", "j_t rms", "{:6.2f}"), ("lateral_jerk_rms", "j_n rms", "{:6.3f}"),
         ("discomfort", "discomf.", "{:8.1f}")]
 
 

@@ -663,10 +663,15 @@ struct NavigatorCore::Impl {
     double v = std::clamp(c.v, lo, hi);
     const double kappa = std::abs(c.w) / c.v;
     if (kappa > 0.0) {
+      // Also where the tracker itself asks for more (a tight arc at its speed: 0.51 m/s^2 in
+      // doors-200/172): slower on the same arc, never off it.
       const double cap = std::min(std::sqrt(a / kappa), params.limits.max_angular_velocity / kappa);
-      v = std::min(v, std::max(c.v, cap));
+      v = std::min(v, cap);
     }
-    return {v, ramped(c.w * (v / c.v))};
+    const double w = ramped(c.w * (v / c.v));
+    // The ramp can hold |w| above the arc's while a turn eases off: slower still.
+    if (v * std::abs(w) > a) v = a / std::abs(w);
+    return {v, w};
   }
   std::size_t pivot_retry_{static_cast<std::size_t>(-1)};  // searches() after the last retry
 

@@ -78,3 +78,21 @@ def test_the_chair_drives_on_to_a_pivots_spot_rather_than_turn_short_of_it():
     assert len(turns) == 1
     assert run.metrics["sum_abs_dw"] < 3.0
     assert run.clearance.min() > 0.0
+
+
+def test_the_trackers_lateral_acceleration_stays_within_its_cap():
+    # doors-200/172: the tracker asked for a tight arc at its speed (1.27 rad/s at 0.40 m/s,
+    # 0.51 m/s^2), and only the local planners' lateral cap held; now the tracker slows on the
+    # same arc, so every tracked step keeps v w within tight_acceleration (issue 12: peak
+    # |a_n| <= 0.5 m/s^2 at the defaults).
+    scn = worlds.world("doors-200/172")
+    cap = cn.NavigatorParams().tight_acceleration
+    assert cap == 0.5
+    status, s = _drive(scn)
+    assert status == "reached"
+    lateral = np.abs(s["v"] * s["w"])
+    tracked = np.asarray(s["tracked"], bool)
+    assert tracked.sum() > 100
+    assert (tracked & (lateral > 0.9 * cap)).any()  # the cap is met, not far off
+    assert lateral[tracked].max() <= cap + 1e-9
+    assert lateral.max() <= cap + 1e-9

@@ -128,7 +128,7 @@ struct NavigatorParams {
   double tight_speed{0.45};      ///< [m/s]
   /// The tracker changes speed by at most this [m/s^2], as the local planners' comfort caps
   /// do (PsoParams.comfort_max_dv), except to stop: to turn on the spot it brakes at once. Its
-  /// lateral acceleration v w stays within it too, unless the tracker itself asked for more.
+  /// lateral acceleration v w stays within it too: on a tighter arc it drives slower.
   double tight_acceleration{0.5};
   /// While driving on, the tracker's turn rate changes by at most this [rad/s^2] (infinity:
   /// off), the local planners' comfort_max_dw: a_n = v w jumps with w, at the hand-over from the

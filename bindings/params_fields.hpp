@@ -263,7 +263,8 @@ struct FieldList<NavigatorParams> {
              "a passage is tight where the path's outline comes this close to an obstacle [m]"),
         desc("tight_speed", &N::tight_speed, "top speed in a tight passage [m/s]"),
         desc("tight_acceleration", &N::tight_acceleration,
-             "the tracker's speed changes by at most this, except to stop [m/s^2]"),
+             "the tracker's speed changes by at most this, except to stop, and its v w stays "
+             "within it [m/s^2]"),
         desc("tight_turn_acceleration", &N::tight_turn_acceleration,
              "the tracker's turn rate changes by at most this while driving on [rad/s^2]"),
         desc("tight_heading_lead", &N::tight_heading_lead,

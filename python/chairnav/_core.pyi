@@ -2960,7 +2960,7 @@ class NavigatorParams:
     @property
     def tight_acceleration(self) -> float:
         """
-        the tracker's speed changes by at most this, except to stop [m/s^2]
+        the tracker's speed changes by at most this, except to stop, and its v w stays within it [m/s^2]
         """
     @tight_acceleration.setter
     def tight_acceleration(self, arg1: typing.Any) -> None:

@@ -188,6 +188,13 @@ struct NavigatorCore::Impl {
   }
 
   std::string where() const { return point_str(pose.position()); }
+  // Why the chair may be held where it stalls: the footprint search that last failed (its
+  // path then is gone, and the local planner steers to a way-point the outline cannot reach).
+  std::string search_verdict() const {
+    if (!refined.active() || refined.valid() || refined.searches() == 0) return "";
+    const std::string& why = refined.last().reason;
+    return why.empty() ? "" : "; the last footprint search found no path: " + why;
+  }
   std::string to_goal() const {
     return format_number((goal - pose.position()).norm()) + " m from the goal";
   }
@@ -482,12 +489,13 @@ struct NavigatorCore::Impl {
     } else if (status == NavStatus::Running && recovery.stuck(t)) {
       status = NavStatus::Stuck;
       reason = "no progress for " + format_number(recovery.stalled(t)) + " s at " + where() + ", " +
-               to_goal() + (params.recovery ? ", after " + recovery.summary() : "");
+               to_goal() + (params.recovery ? ", after " + recovery.summary() : "") +
+               search_verdict();
     } else if (status == NavStatus::Running && recovery.looping()) {
       status = NavStatus::Stuck;
       reason = "no way past " + point_str(recovery.loop_spot()) +
                ": the recoveries came back there, now at " + where() + ", " + to_goal() +
-               ", after " + recovery.summary();
+               ", after " + recovery.summary() + search_verdict();
     }
     out.status = status;
     if (status != NavStatus::Running) {

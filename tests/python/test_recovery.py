@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import chairnav as cn
-from chairnav import experiments
+from chairnav import experiments, worlds
 
 
 #: Without tracking the footprint path through tight passages (the navigator before it).
@@ -120,6 +120,23 @@ def test_without_recoveries_it_still_says_why_it_stopped():
     assert set(run.recovery) == {"none"}
 
 
+def test_a_stall_where_the_footprint_search_failed_says_so():
+    # clutter-200/025, pure pursuit: a scan closes the refined path in a tight gap, and every
+    # search from there ends exhausted; pure pursuit, steered to a D* way-point the outline
+    # cannot reach, stands 2.5 cm from a post until the stall check. The reason names the
+    # search's verdict, not only the recoveries tried.
+    run = cn.simulate(worlds.world("clutter-200/025"), planner="pure-pursuit", seed=0,
+                      max_time=120)
+    assert run.status == "stuck"
+    assert run.reason.startswith("no progress for 30 s at (")
+    assert run.reason.endswith("; the last footprint search found no path: exhausted: no way "
+                               "through")
+    # A stall with a path in hand says nothing of the search (the test above, untracked).
+    held = cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0,
+                       navigator={"recovery": False, **UNTRACKED})
+    assert held.status == "stuck" and "footprint search" not in held.reason
+
+
 def test_the_paper_preset_never_reverses():
     variant = experiments._paper_pso_variant()
     run = experiments._simulate(cn.load_scenario("paper-case1"), variant, 0)
@@ -170,8 +187,6 @@ def test_no_path_is_not_claimed_where_only_the_sweep_margin_closes_the_way():
     # but the scan's hits block whole raster cells, so on the perceived map the search at its
     # 2 cm sweep margin found none and the run ended no_path. Before that verdict the search is
     # tried at the 5 mm escape margin, finds the way, and the robot drives it without contact.
-    from chairnav import worlds
-
     run = cn.simulate(worlds.world("clutter-200/187"), planner="pso", seed=0, max_time=120)
     assert run.status == "reached", run.reason
     assert run.clearance.min() > 0.0
@@ -183,8 +198,6 @@ def test_a_search_pinned_where_the_chair_stands_backs_out_before_no_path():
     # along its trajectory, searches again and arrives. Without reversing the run ends no_path,
     # naming the pinned start. (clutter-200/143 showed this until the chair drove on to its
     # pivots' spots: it is no longer pinned there.)
-    from chairnav import worlds
-
     scn = worlds.world("clutter-200/003")
     run = cn.simulate(scn, planner="pso", seed=0, max_time=120)
     assert run.status == "reached", run.reason

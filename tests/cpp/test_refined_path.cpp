@@ -232,10 +232,7 @@ TEST(RefinedPath, APivotMadeIsNotMadeAgainWhenTheHeadingDriftsAfterIt) {
   ASSERT_GT(drift, RefinementParams{}.pivot_done);
   const Pose2 drifted(start.x + 0.02 * std::cos(ref.heading),
                       start.y + 0.02 * std::sin(ref.heading), wrap_angle(ref.heading + drift));
-  RefinedPath again(Footprint::rectangle(), g, {});
-  ASSERT_TRUE(again.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
-  ASSERT_TRUE(again.follow(start).pivot);
-  const PathReference stops = again.follow(drifted);
+  const PathReference stops = refined.follow(drifted);
   EXPECT_TRUE(stops.pivot);
   EXPECT_NEAR(stops.turn, -drift, 1e-6);
   // Made: the carrot runs ahead along the path instead, as after a pivot that ended on heading.

@@ -118,6 +118,8 @@ def test_without_recoveries_it_still_says_why_it_stopped():
     assert run.status == "stuck" and run.metrics["recoveries"] == 0
     assert run.reason.startswith("no progress for 30 s") and "after" not in run.reason
     assert set(run.recovery) == {"none"}
+    # With a path in hand the reason says nothing of the footprint search (see below).
+    assert "footprint search" not in run.reason
 
 
 def test_a_stall_where_the_footprint_search_failed_says_so():
@@ -131,10 +133,6 @@ def test_a_stall_where_the_footprint_search_failed_says_so():
     assert run.reason.startswith("no progress for 30 s at (")
     assert run.reason.endswith("; the last footprint search found no path: exhausted: no way "
                                "through")
-    # A stall with a path in hand says nothing of the search (the test above, untracked).
-    held = cn.simulate(cn.load_scenario("apartment", goal="bed"), planner="pso", seed=0,
-                       navigator={"recovery": False, **UNTRACKED})
-    assert held.status == "stuck" and "footprint search" not in held.reason
 
 
 def test_the_paper_preset_never_reverses():

@@ -71,7 +71,8 @@ def test_the_chair_drives_on_to_a_pivots_spot_rather_than_turn_short_of_it():
     # Sigma|dw| 5.5 rad/s. Now it drives straight on to the spot first: one turn, 7.8 s, 2.5.
     scn = cn.load_scenario("tb3-sandbox", goal="north-west")
     (x0, y0), (x1, y1) = scn.places["west"], scn.places["north-west"]
-    run = cn.simulate(scn, planner="pso", seed=0, start=cn.Pose2(x0, y0, np.arctan2(y1 - y0, x1 - x0)))
+    start = cn.Pose2(x0, y0, np.arctan2(y1 - y0, x1 - x0))
+    run = cn.simulate(scn, planner="pso", seed=0, start=start)
     assert run.status == "reached", run.reason
     on_spot = (run.v == 0) & (np.abs(run.w) > 0) & (np.asarray(run.recovery) == "none")
     turns = np.flatnonzero(on_spot & ~np.r_[False, on_spot[:-1]])

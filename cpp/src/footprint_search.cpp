@@ -623,7 +623,111 @@ FootprintPath FootprintSearch::plan_tight(const Pose2& start, const Vec2& goal) 
 FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
                                       const std::vector<float>* heuristic,
                                       bool tight_everywhere) const {
+  start_job(start, goal, heuristic, tight_everywhere);
+  run_job(std::numeric_limits<std::size_t>::max());
+  job_.active = false;
+  return std::move(job_.out);
+}
+
+void FootprintSearch::begin(const Pose2& start, const Vec2& goal,
+                            const std::vector<float>* heuristic) {
+  start_job(start, goal, heuristic, false);
+}
+
+bool FootprintSearch::resume(std::size_t budget) {
+  if (!job_.active) throw InvalidArgument("resume: no search begun");
+  return run_job(budget);
+}
+
+FootprintPath FootprintSearch::take() {
+  if (!job_.active || !job_.done) throw InvalidArgument("take: the search has not ended");
+  job_.active = false;
+  return std::move(job_.out);
+}
+
+long long FootprintSearch::job_cell(double x, double y) const {
+  const Job& j = job_;
+  const int c = static_cast<int>(std::floor((x - lattice_.origin().x()) / lres_));
+  const int r = static_cast<int>(std::floor((y - lattice_.origin().y()) / lres_));
+  if (c < j.wc0 || c > j.wc1 || r < j.wr0 || r > j.wr1) return -1;
+  return static_cast<long long>(r - j.wr0) * j.wcols + (c - j.wc0);
+}
+
+// The 2-D Dijkstra from the goal region over fitting cells, 8-connected [m], run lazily: it
+// settles only as far as the cell asked about needs (a cell's distance is final once the queue
+// holds none shorter), so the first plan on a grid tests only the cells near enough to the goal
+// for whether the chair fits there, not the whole window. The values read are those of the whole
+// run, in the same order: the search is the same.
+void FootprintSearch::settle(long long cell) const {
+  const Job& j = job_;
+  const float straight = static_cast<float>(lres_), diag = static_cast<float>(kSqrt2 * lres_);
+  while (!dijkstra_heap_.empty() && -dijkstra_heap_.front().first < h2d_[cell]) {
+    std::pop_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());
+    const auto [negd, i] = dijkstra_heap_.back();
+    dijkstra_heap_.pop_back();
+    const float d = -negd;
+    if (d > h2d_[i]) continue;
+    const int r = i / j.wcols, c = i % j.wcols;
+    for (int dr = -1; dr <= 1; ++dr) {
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (dr == 0 && dc == 0) continue;
+        const int nr = r + dr, nc = c + dc;
+        if (nr < 0 || nr >= j.wrows || nc < 0 || nc >= j.wcols) continue;
+        const std::int32_t k = nr * j.wcols + nc;
+        const float nd = d + ((dr != 0 && dc != 0) ? diag : straight);
+        if (nd >= h2d_[k]) continue;
+        if (!fits_cell(nr + j.wr0, nc + j.wc0)) continue;
+        h2d_[k] = nd;
+        dijkstra_heap_.emplace_back(-nd, k);
+        std::push_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());
+      }
+    }
+  }
+}
+
+double FootprintSearch::h_of(double x, double y, long long cell) const {
+  const Vec2& goal = job_.goal;
+  const double lb = std::max(0.0, std::hypot(goal.x() - x, goal.y() - y) - params_.goal_tolerance);
+  settle(cell);
+  const float hc = h2d_[cell];
+  if (!(hc < kInf)) return lb + kUnreachablePenalty;
+  return std::max(lb, static_cast<double>(hc));
+}
+
+namespace {
+// std heaps are max-heaps: "a after b". Lower f first, then larger g, then older node.
+template <class E>
+bool heap_less(const E& a, const E& b) {
+  if (a.f != b.f) return a.f > b.f;
+  if (a.g != b.g) return a.g < b.g;
+  return a.node > b.node;
+}
+}  // namespace
+
+void FootprintSearch::push(double x, double y, int k, double g, std::int32_t parent) const {
+  const long long cell = job_cell(x, y);
+  if (cell < 0) return;
+  const std::size_t st = static_cast<std::size_t>(cell) * params_.headings + k;
+  std::int32_t id;
+  if (state_stamp_[st] == stamp_) {
+    id = state_node_[st];
+    Node& nd = nodes_[id];
+    if (nd.closed || g >= nd.g) return;
+    nd = {x, y, g, parent, k, false};
+  } else {
+    id = static_cast<std::int32_t>(nodes_.size());
+    nodes_.push_back({x, y, g, parent, k, false});
+    state_stamp_[st] = stamp_;
+    state_node_[st] = id;
+  }
+  heap_.push_back({g + params_.heuristic_weight * h_of(x, y, cell), g, id});
+  std::push_heap(heap_.begin(), heap_.end(), heap_less<QueueEntry>);
+}
+
+void FootprintSearch::start_job(const Pose2& start, const Vec2& goal,
+                                const std::vector<float>* heuristic, bool tight_everywhere) const {
   const auto t0 = std::chrono::steady_clock::now();
+  job_.active = false;  // a search begun and not taken is dropped
   grid();
   start.validate("start");
   require_finite(goal.x(), "goal x");
@@ -632,16 +736,19 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
     throw InvalidArgument("heuristic has " + std::to_string(heuristic->size()) +
                           " values, the grid " + std::to_string(lattice_.size()) + " cells");
   }
-  FootprintPath out;
+  Job& j = job_;
+  j.active = true;
+  j.done = false;
+  j.start = start;
+  j.goal = goal;
+  j.out = FootprintPath{};
+  j.out.poses.clear();
   auto finish = [&](const char* reason) {
-    if (reason != nullptr) {
-      out.found = false;
-      out.reason = reason;
-      out.pinned = out.reason.rfind("start pose", 0) == 0;
-      out.poses.clear();
-    }
-    out.compute_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return out;
+    j.out.found = false;
+    j.out.reason = reason;
+    j.out.pinned = j.out.reason.rfind("start pose", 0) == 0;
+    j.out.compute_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    j.done = true;
   };
   if (collides(start)) return finish("start pose collides");
 
@@ -656,18 +763,13 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
   const double midx = 0.5 * (start.x + goal.x()), midy = 0.5 * (start.y + goal.y());
   const double half_x = 0.5 * std::max(params_.window, std::abs(goal.x() - start.x) + 2 * rho);
   const double half_y = 0.5 * std::max(params_.window, std::abs(goal.y() - start.y) + 2 * rho);
-  const int wc0 = std::max(0, static_cast<int>(std::floor((midx - half_x - ox) / res)));
-  const int wc1 = std::min(cols - 1, static_cast<int>(std::floor((midx + half_x - ox) / res)));
-  const int wr0 = std::max(0, static_cast<int>(std::floor((midy - half_y - oy) / res)));
-  const int wr1 = std::min(rows - 1, static_cast<int>(std::floor((midy + half_y - oy) / res)));
-  const int wcols = wc1 - wc0 + 1, wrows = wr1 - wr0 + 1;
-  const std::size_t wcells = static_cast<std::size_t>(wrows) * wcols;
-  auto window_cell = [&](double x, double y) -> long long {
-    const int c = static_cast<int>(std::floor((x - ox) / res));
-    const int r = static_cast<int>(std::floor((y - oy) / res));
-    if (c < wc0 || c > wc1 || r < wr0 || r > wr1) return -1;
-    return static_cast<long long>(r - wr0) * wcols + (c - wc0);
-  };
+  j.wc0 = std::max(0, static_cast<int>(std::floor((midx - half_x - ox) / res)));
+  j.wc1 = std::min(cols - 1, static_cast<int>(std::floor((midx + half_x - ox) / res)));
+  j.wr0 = std::max(0, static_cast<int>(std::floor((midy - half_y - oy) / res)));
+  j.wr1 = std::min(rows - 1, static_cast<int>(std::floor((midy + half_y - oy) / res)));
+  j.wcols = j.wc1 - j.wc0 + 1;
+  j.wrows = j.wr1 - j.wr0 + 1;
+  const std::size_t wcells = static_cast<std::size_t>(j.wrows) * j.wcols;
 
   // The goal region: window cells within tolerance whose centre fits the chair.
   if (h2d_.size() < wcells) {
@@ -676,73 +778,33 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
   std::fill(h2d_.begin(), h2d_.begin() + wcells, kInf);
   dijkstra_heap_.clear();
   {
-    const int gc0 = std::max(wc0, static_cast<int>(std::floor((goal.x() - tol - ox) / res)));
-    const int gc1 = std::min(wc1, static_cast<int>(std::floor((goal.x() + tol - ox) / res)));
-    const int gr0 = std::max(wr0, static_cast<int>(std::floor((goal.y() - tol - oy) / res)));
-    const int gr1 = std::min(wr1, static_cast<int>(std::floor((goal.y() + tol - oy) / res)));
+    const int gc0 = std::max(j.wc0, static_cast<int>(std::floor((goal.x() - tol - ox) / res)));
+    const int gc1 = std::min(j.wc1, static_cast<int>(std::floor((goal.x() + tol - ox) / res)));
+    const int gr0 = std::max(j.wr0, static_cast<int>(std::floor((goal.y() - tol - oy) / res)));
+    const int gr1 = std::min(j.wr1, static_cast<int>(std::floor((goal.y() + tol - oy) / res)));
     for (int r = gr0; r <= gr1; ++r) {
       for (int c = gc0; c <= gc1; ++c) {
         const Vec2 cc = lattice_.cell_center({r, c});
         if (std::hypot(cc.x() - goal.x(), cc.y() - goal.y()) > tol) continue;
         if (!fits_cell(r, c)) continue;
-        const std::int32_t i = (r - wr0) * wcols + (c - wc0);
+        const std::int32_t i = (r - j.wr0) * j.wcols + (c - j.wc0);
         h2d_[i] = 0.0f;
         dijkstra_heap_.emplace_back(-0.0f, i);
       }
     }
   }
   if (dijkstra_heap_.empty()) return finish("goal region has no free pose");
-
-  // 2-D Dijkstra from the goal region over fitting cells, 8-connected [m], run lazily: h_of
-  // settles it only as far as the cell it is asked about needs (a cell's distance is final once
-  // the queue holds none shorter), so the first plan on a grid tests only the cells near enough
-  // to the goal for whether the chair fits there, not the whole window. The values read are
-  // those of the whole run, in the same order: the search is the same.
-  const float straight = static_cast<float>(res), diag = static_cast<float>(kSqrt2 * res);
-  auto settle = [&](long long cell) {
-    while (!dijkstra_heap_.empty() && -dijkstra_heap_.front().first < h2d_[cell]) {
-      std::pop_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());
-      const auto [negd, i] = dijkstra_heap_.back();
-      dijkstra_heap_.pop_back();
-      const float d = -negd;
-      if (d > h2d_[i]) continue;
-      const int r = i / wcols, c = i % wcols;
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          if (dr == 0 && dc == 0) continue;
-          const int nr = r + dr, nc = c + dc;
-          if (nr < 0 || nr >= wrows || nc < 0 || nc >= wcols) continue;
-          const std::int32_t j = nr * wcols + nc;
-          const float nd = d + ((dr != 0 && dc != 0) ? diag : straight);
-          if (nd >= h2d_[j]) continue;
-          if (!fits_cell(nr + wr0, nc + wc0)) continue;
-          h2d_[j] = nd;
-          dijkstra_heap_.emplace_back(-nd, j);
-          std::push_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());
-        }
-      }
-    }
-  };
   if (heuristic == nullptr) {
     std::make_heap(dijkstra_heap_.begin(), dijkstra_heap_.end());  // max-heap of -cost
   } else {
     dijkstra_heap_.clear();
-    for (int r = 0; r < wrows; ++r) {
-      for (int c = 0; c < wcols; ++c) {
-        h2d_[static_cast<std::size_t>(r) * wcols + c] =
-            (*heuristic)[static_cast<std::size_t>(r + wr0) * cols + (c + wc0)];
+    for (int r = 0; r < j.wrows; ++r) {
+      for (int c = 0; c < j.wcols; ++c) {
+        h2d_[static_cast<std::size_t>(r) * j.wcols + c] =
+            (*heuristic)[static_cast<std::size_t>(r + j.wr0) * cols + (c + j.wc0)];
       }
     }
   }
-
-  const double w = params_.heuristic_weight;
-  auto h_of = [&](double x, double y, long long cell) {
-    const double lb = std::max(0.0, std::hypot(goal.x() - x, goal.y() - y) - tol);
-    settle(cell);
-    const float hc = h2d_[cell];
-    if (!(hc < kInf)) return lb + kUnreachablePenalty;
-    return std::max(lb, static_cast<double>(hc));
-  };
 
   // Lattice state tables (grown, never cleared: a stamp marks this plan's entries).
   const std::size_t states = wcells * n;
@@ -756,38 +818,13 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
   }
   nodes_.clear();
   heap_.clear();
-  auto heap_less = [](const QueueEntry& a, const QueueEntry& b) {
-    // std heaps are max-heaps: "a after b". Lower f first, then larger g, then older node.
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.node > b.node;
-  };
-  auto push = [&](double x, double y, int k, double g, std::int32_t parent) {
-    const long long cell = window_cell(x, y);
-    if (cell < 0) return;
-    const std::size_t st = static_cast<std::size_t>(cell) * n + k;
-    std::int32_t id;
-    if (state_stamp_[st] == stamp_) {
-      id = state_node_[st];
-      Node& nd = nodes_[id];
-      if (nd.closed || g >= nd.g) return;
-      nd = {x, y, g, parent, k, false};
-    } else {
-      id = static_cast<std::int32_t>(nodes_.size());
-      nodes_.push_back({x, y, g, parent, k, false});
-      state_stamp_[st] = stamp_;
-      state_node_[st] = id;
-    }
-    heap_.push_back({g + w * h_of(x, y, cell), g, id});
-    std::push_heap(heap_.begin(), heap_.end(), heap_less);
-  };
 
   // A start already within the sweep margin of an obstacle escapes at escape_margin: one where
   // the footprint comes that close, or whose turn to its nearest heading bins does.
-  bool tight = tight_everywhere || hits(start.x, start.y, std::cos(start.theta),
-                                        std::sin(start.theta), params_.sweep_margin);
-  const double escape2 =
-      tight_everywhere ? kInf : params_.escape_distance * params_.escape_distance;
+  j.tight = tight_everywhere ||
+            hits(start.x, start.y, std::cos(start.theta), std::sin(start.theta), params_.sweep_margin);
+  j.escape2 = tight_everywhere ? std::numeric_limits<double>::infinity()
+                               : params_.escape_distance * params_.escape_distance;
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
   auto push_roots = [&](bool escaping) {
     const double margin = escaping ? params_.escape_margin : params_.sweep_margin;
@@ -810,29 +847,57 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
       push(start.x, start.y, k, params_.pivot_cost * std::abs(turn) / bin_, -1);
     }
   };
-  push_roots(tight);
-  if (heap_.empty() && !tight && params_.escape_margin < params_.sweep_margin) {
-    tight = true;
+  push_roots(j.tight);
+  if (heap_.empty() && !j.tight && params_.escape_margin < params_.sweep_margin) {
+    j.tight = true;
     push_roots(true);
   }
   if (heap_.empty()) {
-    return finish(tight ? "start pose has no free motion: obstacles within escape_margin of the "
-                          "footprint"
-                        : "start pose has no free motion: obstacles within sweep_margin of the "
-                          "footprint");
+    return finish(j.tight ? "start pose has no free motion: obstacles within escape_margin of "
+                            "the footprint"
+                          : "start pose has no free motion: obstacles within sweep_margin of "
+                            "the footprint");
   }
+  j.out.compute_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
+bool FootprintSearch::run_job(std::size_t budget) const {
+  Job& j = job_;
+  if (j.done) return true;
+  const auto t0 = std::chrono::steady_clock::now();
+  FootprintPath& out = j.out;
+  auto finish = [&](const char* reason) {
+    if (reason != nullptr) {
+      out.found = false;
+      out.reason = reason;
+      out.poses.clear();
+    }
+    out.compute_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    j.done = true;
+    return true;
+  };
+  const int n = params_.headings;
+  const double tol = params_.goal_tolerance;
+  const Pose2& start = j.start;
+  const Vec2& goal = j.goal;
   std::int32_t goal_node = -1;
   bool via_shot = false;
   double shot_cost = 0.0;
+  std::size_t spent = 0;
   while (!heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), heap_less);
+    if (spent >= budget) {  // this slice's share is used up: the queue waits for the next
+      out.compute_time +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      return false;
+    }
+    std::pop_heap(heap_.begin(), heap_.end(), heap_less<QueueEntry>);
     const QueueEntry top = heap_.back();
     heap_.pop_back();
     if (nodes_[top.node].closed || top.g != nodes_[top.node].g) continue;  // stale entry
     nodes_[top.node].closed = true;
     const Node cur = nodes_[top.node];
     ++out.expanded;
+    ++spent;
     if (std::hypot(goal.x() - cur.x, goal.y() - cur.y) <= tol) {
       goal_node = top.node;
       break;
@@ -849,15 +914,15 @@ FootprintPath FootprintSearch::search(const Pose2& start, const Vec2& goal,
       return finish(nullptr);
     }
     const bool escaping =
-        tight &&
-        (cur.x - start.x) * (cur.x - start.x) + (cur.y - start.y) * (cur.y - start.y) <= escape2;
+        j.tight &&
+        (cur.x - start.x) * (cur.x - start.x) + (cur.y - start.y) * (cur.y - start.y) <= j.escape2;
     for (const Primitive& p : escaping ? escape_primitives_ : primitives_) {
       const Sample& e = p.world[static_cast<std::size_t>(cur.bin) * p.samples + p.samples - 1];
       const double nx = cur.x + e.dx, ny = cur.y + e.dy;
       const int nk = ((cur.bin + p.dk) % n + n) % n;
       const double g = cur.g + p.cost + clearance_penalty(nx, ny, nk, p.length);
       // Cheap rejections before the collision check.
-      const long long cell = window_cell(nx, ny);
+      const long long cell = job_cell(nx, ny);
       if (cell < 0) continue;
       const std::size_t st = static_cast<std::size_t>(cell) * n + nk;
       if (state_stamp_[st] == stamp_) {

@@ -498,6 +498,86 @@ TEST(FootprintSearch, SamePlanTwiceGivesTheSamePath) {
   EXPECT_EQ(a.expanded, c.expanded);
 }
 
+TEST(FootprintSearch, ASearchInSlicesFindsWhatPlanFinds) {
+  // Random clutter, random start and goal, random slice budgets: every result (found or not, the
+  // reason, the poses, the expansions) is plan()'s, and no slice expands more than its budget.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int found = 0, sliced_many = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    OccupancyGrid g(80, 100, 0.05);  // 5 m x 4 m
+    for (int r = 0; r < g.rows(); ++r) {
+      for (int c = 0; c < g.cols(); ++c) {
+        if (r < 2 || c < 2 || r >= g.rows() - 2 || c >= g.cols() - 2) g.set_blocked({r, c}, true);
+      }
+    }
+    const int boxes = 3 + static_cast<int>(u(rng) * 6);
+    for (int b = 0; b < boxes; ++b) {
+      const int r0 = static_cast<int>(u(rng) * 70), c0 = static_cast<int>(u(rng) * 90);
+      const int h = 2 + static_cast<int>(u(rng) * 14), w = 2 + static_cast<int>(u(rng) * 14);
+      for (int r = r0; r < std::min(g.rows(), r0 + h); ++r) {
+        for (int c = c0; c < std::min(g.cols(), c0 + w); ++c) g.set_blocked({r, c}, true);
+      }
+    }
+    FootprintSearchParams params;
+    params.max_expansions = 20000;
+    FootprintSearch whole(Footprint::rectangle(), params);
+    whole.set_grid(g);
+    FootprintSearch sliced(Footprint::rectangle(), params);
+    sliced.set_grid(g);
+    const Pose2 start(0.6 + 3.8 * u(rng), 0.6 + 2.8 * u(rng), (2.0 * u(rng) - 1.0) * kPi);
+    const Vec2 goal(0.6 + 3.8 * u(rng), 0.6 + 2.8 * u(rng));
+    const FootprintPath want = whole.plan(start, goal);
+    const std::size_t budget = 1 + static_cast<std::size_t>(u(rng) * 100);
+    sliced.begin(start, goal);
+    ASSERT_TRUE(sliced.searching());
+    std::size_t slices = 1;
+    while (!sliced.resume(budget)) ++slices;
+    const FootprintPath got = sliced.take();
+    EXPECT_FALSE(sliced.searching());
+    EXPECT_EQ(got.found, want.found) << "trial " << trial;
+    EXPECT_EQ(got.reason, want.reason) << "trial " << trial;
+    EXPECT_EQ(got.pinned, want.pinned);
+    EXPECT_EQ(got.expanded, want.expanded) << "trial " << trial;
+    EXPECT_EQ(got.cost, want.cost);
+    EXPECT_GE(slices * budget, got.expanded);  // each slice expands at most its budget
+    ASSERT_EQ(got.poses.size(), want.poses.size()) << "trial " << trial;
+    for (std::size_t i = 0; i < got.poses.size(); ++i) {
+      EXPECT_EQ(got.poses[i].x, want.poses[i].x);
+      EXPECT_EQ(got.poses[i].y, want.poses[i].y);
+      EXPECT_EQ(got.poses[i].theta, want.poses[i].theta);
+    }
+    if (want.found) ++found;
+    if (slices > 2) ++sliced_many;
+  }
+  EXPECT_GE(found, 10);  // paths found and not, and searches of many slices, among the cases
+  EXPECT_LE(found, 35);
+  EXPECT_GE(sliced_many, 8);
+}
+
+TEST(FootprintSearch, ASearchInSlicesKeepsToItsContract) {
+  FootprintSearch search(Footprint::rectangle());
+  search.set_grid(door_world());
+  testing::expect_throw_message([&] { search.resume(10); }, "no search begun");
+  search.begin({1.5, 1.3, 0.0}, {4.5, 4.0});
+  testing::expect_throw_message([&] { search.take(); }, "has not ended");
+  EXPECT_FALSE(search.resume(3));
+  // plan() in between drops the search begun (they share the search state).
+  EXPECT_TRUE(search.plan({1.5, 1.3, 0.0}, {4.5, 4.0}).found);
+  EXPECT_FALSE(search.searching());
+  testing::expect_throw_message([&] { search.resume(10); }, "no search begun");
+  // A start the search refuses ends the search at begin().
+  search.begin({1.5, 0.6, 0.0}, {4.5, 4.0});
+  EXPECT_TRUE(search.resume(0));
+  EXPECT_EQ(search.take().reason, "start pose collides");
+  // Bad input as plan().
+  testing::expect_throw_message(
+      [&] { search.begin({std::nan(""), 1.3, 0.0}, {4.5, 4.0}); }, "start");
+  search.begin({1.5, 1.3, 0.0}, {4.5, 4.0});
+  search.cancel();
+  EXPECT_FALSE(search.searching());
+}
+
 TEST(FootprintSearch, NarrowGapHasNoWayThrough) {
   // A wall across the corridor at x = 4.0..4.1 with a 0.6 m gap: the chair is 0.7 m wide.
   const OccupancyGrid g =

@@ -149,6 +149,25 @@ class FootprintSearch {
   /// certified at 2 cm loses up to a raster cell to each side's rasterisation).
   FootprintPath plan_tight(const Pose2& start, const Vec2& goal) const;
 
+  /// plan() in slices, so that a control loop can give a long search a bounded share of each
+  /// period (about 3 us per expansion here; a capped search of 200 000 takes over half a second):
+  /// begin() sets the search up (and ends it at once for a start or goal plan() refuses at
+  /// once); resume(budget) expands at most `budget` more nodes and returns true once the search
+  /// has ended; take() hands over its result. Run to its end in one slice or many, it expands the
+  /// same nodes in the same order as plan() and finds the same path, on an unchanged grid. Cells
+  /// blocked by update_cells() between slices count from the next expansion on (nodes already
+  /// expanded are not checked again: check the path taken against the grid). Any plan() or
+  /// plan_tight() drops a search begun here (they share the search state). Throws as plan().
+  void begin(const Pose2& start, const Vec2& goal, const std::vector<float>* heuristic = nullptr);
+  /// Throws InvalidArgument when no search was begun (or it was taken or dropped).
+  bool resume(std::size_t budget);
+  /// Whether a search was begun and not yet taken or dropped (it may have ended).
+  bool searching() const { return job_.active; }
+  /// Throws InvalidArgument unless a search begun has ended (resume() returned true).
+  FootprintPath take();
+  /// Drops a search begun.
+  void cancel() { job_.active = false; }
+
   const Footprint& footprint() const { return footprint_; }
   const FootprintSearchParams& params() const { return params_; }
   /// The grid with every update applied (throws InvalidArgument before set_grid()).
@@ -223,6 +242,27 @@ class FootprintSearch {
   // plan() and plan_tight(): `tight_everywhere` checks every motion at escape_margin.
   FootprintPath search(const Pose2& start, const Vec2& goal, const std::vector<float>* heuristic,
                        bool tight_everywhere) const;
+  // The search's state between slices: the window, how the start escapes, the result so far
+  // (the nodes and queue are the scratch buffers below).
+  struct Job {
+    bool active{false};
+    bool done{false};
+    Pose2 start{};
+    Vec2 goal{0.0, 0.0};
+    int wc0{0}, wc1{0}, wr0{0}, wr1{0}, wcols{1}, wrows{1};  // window [lattice cells]
+    bool tight{false};    // motions near the start are checked at escape_margin
+    double escape2{0.0};  // how near [m^2]
+    FootprintPath out;
+  };
+  // Set-up (the goal region, the heuristic, the roots); ends the job at once when it must.
+  void start_job(const Pose2& start, const Vec2& goal, const std::vector<float>* heuristic,
+                 bool tight_everywhere) const;
+  bool run_job(std::size_t budget) const;  // true once the job has ended
+  long long job_cell(double x, double y) const;  // window cell index, -1 outside
+  void settle(long long cell) const;             // the lazy 2-D Dijkstra up to `cell`
+  double h_of(double x, double y, long long cell) const;
+  void push(double x, double y, int k, double g, std::int32_t parent) const;
+  mutable Job job_;
 
   bool has_grid_{false};
   OccupancyGrid grid_{1, 1};

@@ -219,6 +219,46 @@ Returns
 FootprintPath
     Releases the GIL while searching. ValueError before ``set_grid`` or for bad arguments.
 )doc")
+      .def(
+          "begin",
+          [](LockedSearch& s, const Pose2& start, const py::object& goal,
+             const py::object& heuristic) {
+            const Vec2 g = vec2_from(goal, "goal");
+            std::vector<float> h;
+            const bool have_h = !heuristic.is_none();
+            if (have_h) h = heuristic_from(heuristic, s.search.grid());
+            s.run([&](FootprintSearch& f) { f.begin(start, g, have_h ? &h : nullptr); });
+          },
+          py::arg("start"), py::arg("goal"), py::arg("heuristic") = py::none(),
+          "``plan()`` in slices, for a control loop that gives a long search a bounded share of "
+          "each period: sets the search up (arguments as ``plan()``); ``resume(budget)`` runs it "
+          "on, ``take()`` hands over the FootprintPath. The same expansions in the same order as "
+          "``plan()`` on an unchanged grid; cells blocked by ``update_cells`` between slices count "
+          "from the next expansion on (check the path taken). ``plan()`` drops a search begun.")
+      .def(
+          "resume",
+          [](LockedSearch& s, long long budget) {
+            if (budget < 0) {
+              throw InvalidArgument("budget must be at least 0, got " + std::to_string(budget));
+            }
+            return s.run(
+                [&](FootprintSearch& f) { return f.resume(static_cast<std::size_t>(budget)); });
+          },
+          py::arg("budget"),
+          "Expands at most ``budget`` more nodes of the search begun; True once it has ended. "
+          "ValueError when none was begun (or it was taken or dropped).")
+      .def(
+          "take",
+          [](LockedSearch& s) { return s.run([](FootprintSearch& f) { return f.take(); }); },
+          "The FootprintPath of the search begun, once ``resume`` returned True (ValueError "
+          "before).")
+      .def(
+          "cancel", [](LockedSearch& s) { s.run([](FootprintSearch& f) { f.cancel(); }); },
+          "Drops the search begun.")
+      .def_property_readonly(
+          "searching",
+          [](LockedSearch& s) { return s.run([](FootprintSearch& f) { return f.searching(); }); },
+          "A search was begun and not yet taken or dropped (it may have ended).")
       .def_property_readonly(
           "params",
           [](LockedSearch& s) { return s.run([](FootprintSearch& f) { return f.params(); }); },

@@ -434,6 +434,9 @@ or its centre lies within inflation_radius of one (exact distances); the automat
       .def_readonly("safety_stop", &NavStep::safety_stop)
       .def_readonly("tracked", &NavStep::tracked,
                     "the navigator tracked the refined path itself (a tight passage, a pivot)")
+      .def_readonly("searching", &NavStep::searching,
+                    "a footprint search runs in slices (search_budget); without a path to follow "
+                    "the chair brakes to a stop")
       .def_property_readonly(
           "recovery", [](const NavStep& s) { return std::string(to_string(s.recovery)); },
           "'none', 'replan', 'pivot', 'reverse' or 'wait'")

@@ -251,6 +251,9 @@ struct FieldList<NavigatorParams> {
         desc("refine_subdivision", &N::refine_subdivision,
              "the footprint search's collision raster is this many times finer per axis "
              "(0: cells at most 4 % of the footprint's width)"),
+        desc("search_budget", &N::search_budget,
+             "a step's share of a footprint search [expansions]; longer ones go on in the next "
+             "steps, the chair braking when it has no path to follow (0: all within one step)"),
         desc("lookahead", &N::lookahead, "the carrot's distance along the path [m]"),
         desc("waypoint_lookahead", &N::waypoint_lookahead,
              "steer to the point this far along the way-points (0: the way-point; negative: "

@@ -634,6 +634,10 @@ void FootprintSearch::begin(const Pose2& start, const Vec2& goal,
   start_job(start, goal, heuristic, false);
 }
 
+void FootprintSearch::begin_tight(const Pose2& start, const Vec2& goal) {
+  start_job(start, goal, nullptr, true);
+}
+
 bool FootprintSearch::resume(std::size_t budget) {
   if (!job_.active) throw InvalidArgument("resume: no search begun");
   return run_job(budget);
@@ -747,7 +751,8 @@ void FootprintSearch::start_job(const Pose2& start, const Vec2& goal,
     j.out.found = false;
     j.out.reason = reason;
     j.out.pinned = j.out.reason.rfind("start pose", 0) == 0;
-    j.out.compute_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    j.out.compute_time =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     j.done = true;
   };
   if (collides(start)) return finish("start pose collides");
@@ -821,8 +826,8 @@ void FootprintSearch::start_job(const Pose2& start, const Vec2& goal,
 
   // A start already within the sweep margin of an obstacle escapes at escape_margin: one where
   // the footprint comes that close, or whose turn to its nearest heading bins does.
-  j.tight = tight_everywhere ||
-            hits(start.x, start.y, std::cos(start.theta), std::sin(start.theta), params_.sweep_margin);
+  j.tight = tight_everywhere || hits(start.x, start.y, std::cos(start.theta), std::sin(start.theta),
+                                     params_.sweep_margin);
   j.escape2 = tight_everywhere ? std::numeric_limits<double>::infinity()
                                : params_.escape_distance * params_.escape_distance;
   // Roots: the start pivoted to the nearest heading bins (both neighbours of an off-bin start).
@@ -872,7 +877,8 @@ bool FootprintSearch::run_job(std::size_t budget) const {
       out.reason = reason;
       out.poses.clear();
     }
-    out.compute_time += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.compute_time +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     j.done = true;
     return true;
   };

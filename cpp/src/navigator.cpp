@@ -94,6 +94,7 @@ struct Navigator::Impl {
     s.waypoint = next.waypoint;  // what the command steered to (a carrot when following a path)
     s.safety_stop = next.safety_stop;
     s.tracked = next.tracked;
+    s.searching = next.searching;
     s.recovery = next.recovery;
     s.local_time = next.local_time;
     s.global_time = next.global_time;

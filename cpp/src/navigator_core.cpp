@@ -83,6 +83,9 @@ void NavigatorParams::validate() const {
     throw InvalidArgument("refine_subdivision must be in [0, 16], got " +
                           std::to_string(refine_subdivision));
   }
+  if (search_budget < 0) {
+    throw InvalidArgument("search_budget must be at least 0, got " + std::to_string(search_budget));
+  }
   require_non_negative(tight_clearance, "tight_clearance");
   TrackerParams{tight_speed}.validate();
   require_positive(tight_acceleration, "tight_acceleration");
@@ -354,7 +357,8 @@ struct NavigatorCore::Impl {
   // pass, the cells where no heading fits are blocked for D* Lite (true for any pose there), the
   // global path re-planned and the refinement tried again (three rounds at most). Without a
   // refined path the local planner follows the way-points, as without refinement.
-  void refine() {
+  // `ended`: as search_ahead's (a search in slices has ended).
+  void refine(int ended = -1) {
     if (!refined.active() || status != NavStatus::Running) return;
     if (footprint_only) {
       if (!search_to_goal() && !back_out()) {
@@ -363,16 +367,29 @@ struct NavigatorCore::Impl {
                  refined.last().reason + backed_out() + ")";
       }
     } else if (!global.path().empty()) {
-      search_ahead();
+      search_ahead(ended);
     }
     recovery.rebase(remaining());
   }
-  void search_ahead() {
+  // `ended`: the search of that round has ended in slices (refine_in_slices); the rounds after
+  // it search in slices too. -1: every round searches at once.
+  void search_ahead(int ended = -1) {
     diverged = false;
     std::vector<Cell> ahead;
-    for (int round = 0; round < 3; ++round) {
+    for (int round = std::max(0, ended); round < 3; ++round) {
       const std::vector<Vec2> pts = path_ahead(ahead);
-      if (refined.refine(pose, pts, goal)) {
+      bool found;
+      if (round == ended) {
+        found = refined.valid();
+      } else if (ended >= 0) {
+        slice_job = SliceJob::Ahead;
+        search_round = round;
+        if (!begin_slices()) return;  // continue_search takes it from here
+        found = refined.valid();
+      } else {
+        found = refined.refine(pose, pts, goal);
+      }
+      if (found) {
         diverged = strays_from(refined.poses(), pts, params.refine_divergence);
         return;
       }
@@ -384,7 +401,13 @@ struct NavigatorCore::Impl {
         // the D* path, and follow that if there is one (at the sweep margin: finding none
         // here ends nothing, and a path at the escape margin only corners the chair where the
         // way-points would still get it through).
-        if (search_to_goal(/*last_word=*/false)) footprint_only = true;
+        if (ended >= 0) {
+          slice_job = SliceJob::ToGoal;
+          if (!begin_slices()) return;  // continue_search takes it from here
+          if (refined.valid()) footprint_only = true;
+        } else if (search_to_goal(/*last_word=*/false)) {
+          footprint_only = true;
+        }
         return;
       }
       impassable_cells += blocked.size();
@@ -436,8 +459,127 @@ struct NavigatorCore::Impl {
       affected = global.learn(fresh, raised, pose);
     }
     if (affected) replan();
-    if (affected || refined_blocked) refine();
+    if (affected || refined_blocked) refine_in_slices();
     return seconds_since(t0);
+  }
+
+  // refine() within search_budget expansions per step, where a step's search ran long: after a
+  // scan blocked the path ahead (66 of the 77 searches above 50 ms on mixed-400's first 100
+  // worlds), also during a recovery (a reverse's scans took up to 1 s), a pivot made off its
+  // spot, a path running short, the re-plan recovery. A search that ends within this step's
+  // share is refine() as ever. A longer one goes on in the next steps (continue_search), and so
+  // do the rounds after it: the chair drives on along the path it has, or a recovery drives it,
+  // or it brakes on its arc (braking) and the search starts where it will stand (begin_slices).
+  void refine_in_slices() {
+    const std::size_t budget = static_cast<std::size_t>(params.search_budget);
+    if (budget == 0 || !refined.active() || status != NavStatus::Running ||
+        (!footprint_only && global.path().empty())) {
+      refine();
+      return;
+    }
+    search_round = 0;
+    search_restarts = 0;
+    slice_job = footprint_only ? SliceJob::FootprintOnly : SliceJob::Ahead;
+    if (begin_slices()) finish_slices();
+  }
+  // A stall is not judged while a search in slices may still find the way (as a search within
+  // one step would have before the check), for up to this long after progress_timeout [s]: a
+  // search ends within max_expansions / search_budget steps (7 s at the defaults), but the
+  // scans may start new ones.
+  static constexpr double kSearchGrace = 10.0;
+  // What a search in slices is for: a round of search_ahead(), its search straight to the goal
+  // where no manoeuvre links the cells on the way, or the footprint-only mode's search.
+  enum class SliceJob { Ahead, ToGoal, FootprintOnly };
+  SliceJob slice_job{SliceJob::Ahead};
+  int search_round{0};  // the round of search_ahead() whose search runs in slices
+  bool sliced_this_step{false};
+  int search_restarts{0};  // searches of one sliced re-search found blocked by the scans since
+
+  // Begins slice_job's search; true when it has ended already. From the chair's pose, with this
+  // step's share of the work, while it stands; from where braking() will stop it otherwise (after
+  // trying this step's share from here: most searches need no more), or from here where that
+  // pose is one the search would refuse (closer than the escape margin to a known cell; the
+  // chair stops a few centimetres on, and the tracker steers back onto the path).
+  bool begin_slices() {
+    const bool to_goal = slice_job != SliceJob::Ahead;
+    const bool last_word = slice_job == SliceJob::FootprintOnly;  // as search_to_goal()'s callers
+    std::vector<Cell> ahead;
+    const std::vector<Vec2> pts = to_goal ? std::vector<Vec2>{} : path_ahead(ahead);
+    auto toward = [&](const Pose2& from) {
+      return to_goal ? std::vector<Vec2>{from.position(), goal} : pts;
+    };
+    const std::size_t budget =
+        sliced_this_step ? 0 : static_cast<std::size_t>(params.search_budget);
+    // With a path to follow meanwhile (a refresh, a re-plan the path ahead survived) the chair
+    // drives on along it, and the path found starts where the search did, on that path behind
+    // the chair (RefinedPath::locate finds where it is on it).
+    // So does a recovery (it drives itself meanwhile: a reverse, a pivot, a wait).
+    const bool from_here = (last_command.v == 0.0 && last_command.w == 0.0) || refined.valid() ||
+                           recovery.active() != RecoveryKind::None;
+    if (from_here || budget > 0) {
+      if (refined.begin_refine(pose, toward(pose), goal, budget, last_word)) return true;
+      sliced_this_step = true;
+      if (from_here) return false;
+    }
+    Pose2 from = stopping_pose();
+    if (!refined.clear_at(from)) from = pose;
+    return refined.begin_refine(from, toward(from), goal, 0, last_word);
+  }
+
+  // The next slice of a search in slices; once it ends, the rest of refine() from its outcome. A
+  // path the scans blocked meanwhile is searched for again from here (the chair stands, or nearly:
+  // the scans change little), at most twice; then at once.
+  void continue_search() {
+    if (sliced_this_step) return;
+    if (!refined.resume_refine(static_cast<std::size_t>(params.search_budget))) return;
+    sliced_this_step = true;
+    if (refined.last().reason == "blocked while searching" && search_restarts < 2) {
+      ++search_restarts;
+      if (!begin_slices()) return;
+    }
+    finish_slices();
+  }
+  // What refine() does after the search that slice_job's has stood in for.
+  void finish_slices() {
+    switch (slice_job) {
+      case SliceJob::Ahead:
+        refine(search_round);
+        return;
+      case SliceJob::ToGoal:
+        if (refined.valid()) footprint_only = true;
+        break;
+      case SliceJob::FootprintOnly:
+        if (!refined.valid() && !back_out()) {
+          status = NavStatus::NoPath;
+          reason = "no path for the chair's footprint from " + where() + " to the goal (" +
+                   refined.last().reason + backed_out() + ")";
+        }
+        break;
+    }
+    recovery.rebase(remaining());
+  }
+
+  // While a search in slices runs: brake at tight_acceleration on the same arc (a turn on the
+  // spot eases off within the chair's limits).
+  Command braking(const Command& c) const {
+    if (c.v <= 0.0) return {0.0, 0.0};
+    const double v = std::max(0.0, c.v - params.tight_acceleration * params.dt);
+    return {v, c.w * (v / c.v)};
+  }
+  // Where braking() from the last command stops the chair: the same commands as the steps will
+  // give, the bumper's among them.
+  Pose2 stopping_pose() const {
+    Pose2 q = pose;
+    Command c = last_command;
+    for (int i = 0; i < 1000 && (c.v != 0.0 || c.w != 0.0); ++i) {
+      c = unicycle.limit(braking(c), c, params.dt);
+      if (params.safety_stop) {
+        c = safety_stop(map.perceived(), footprint, unicycle, q, c, params.dt, params.integration)
+                .command;
+      }
+      q = unicycle.step(q, c, params.dt, params.integration);
+    }
+    return q;
   }
 
   bool at_goal() const { return (pose.position() - goal).norm() <= params.goal_tolerance; }
@@ -469,12 +611,24 @@ struct NavigatorCore::Impl {
     pose = now;
     t = stamp;
     // 1. The scan into the map; a re-plan when the path ahead is blocked; the next way-point.
+    sliced_this_step = false;
     out.global_time = sense(scan);
+    if (status == NavStatus::Running && refined.refining()) {
+      const auto t1 = Clock::now();
+      continue_search();
+      out.global_time += seconds_since(t1);
+    }
+    if (refined.refining()) recovery.hold(t);
     if (status == NavStatus::Running) {
       global.switch_waypoints(pose);
-      if (refined.needs_refresh(pose)) {
+      // (A search under way while a recovery drives is begun again from where the chair has
+      // got to, as a search that failed is retried: in doors-200/061 the search from where the
+      // reverse began found nothing, one from half-way found the way.)
+      if (refined.refining()
+              ? recovery.active() != RecoveryKind::None && refined.search_left_behind(pose)
+              : refined.needs_refresh(pose)) {
         const auto t1 = Clock::now();
-        refine();
+        refine_in_slices();
         out.global_time += seconds_since(t1);
       }
     }
@@ -486,7 +640,9 @@ struct NavigatorCore::Impl {
     if (at_goal() && (status == NavStatus::Running || !was_first)) {
       status = NavStatus::Reached;
       reason.clear();
-    } else if (status == NavStatus::Running && recovery.stuck(t)) {
+    } else if (status == NavStatus::Running && recovery.stuck(t) &&
+               (!refined.refining() ||
+                recovery.stalled(t) > params.progress_timeout + kSearchGrace)) {
       status = NavStatus::Stuck;
       reason = "no progress for " + format_number(recovery.stalled(t)) + " s at " + where() + ", " +
                to_goal() + (params.recovery ? ", after " + recovery.summary() : "") +
@@ -505,13 +661,15 @@ struct NavigatorCore::Impl {
     }
     // 3. Stalled? The next recovery of the cycle (a re-plan happens at once).
     RecoveryKind kind = RecoveryKind::None;
-    if (recovery.due(t)) {
+    // (Not while a search runs in slices: the chair stands still for it, and the re-plan's
+    // search is under way.)
+    if (!refined.refining() && recovery.due(t)) {
       kind = recovery.start(t, pose.position());
       if (kind == RecoveryKind::Replan) {
         if (global.planning()) {
           const auto t1 = Clock::now();
           replan();
-          refine();
+          refine_in_slices();
           out.global_time += seconds_since(t1);
         }
         // (A search pinned where the chair stands has started a reverse instead.)
@@ -526,13 +684,22 @@ struct NavigatorCore::Impl {
     Command rc;
     // Path following: the carrot on the refined path (or a pivot it makes here), else the
     // current way-point.
-    Steer how = steer();
+    // Without a path to follow, the chair brakes while a search runs in slices.
+    bool searching = refined.refining() && !refined.valid();
+    Steer how;
+    if (searching) {
+      how.ref.carrot = waypoint_carrot();
+    } else {
+      how = steer();
+    }
     // A pivot made off its spot (the chair turns once within pivot_reach of it) leaves the
     // chair beside the path, whose next stretch may then pass an obstacle too close: search
     // again from where the chair stands when the stretch moved by that offset does. At most
     // once per kPivotResearchApart of the axle's travel, so that pivot, search and pivot again
     // cannot loop where every new path's way left counts as progress.
-    if (how.ref.pivot) {
+    if (searching) {
+      // (The pivot bookkeeping waits for the path the search finds.)
+    } else if (how.ref.pivot) {
       pivot_spot = how.ref.carrot;
       pivot_end = how.ref.pivot_end;
       pivot_search = refined.searches();
@@ -547,9 +714,16 @@ struct NavigatorCore::Impl {
           !refined.shifted_clear(offset, kPivotCheckAhead, kPivotCheckMargin)) {
         researched_at = pose.position();
         const auto t1 = Clock::now();
-        refine();
+        refined.invalidate();  // the chair stands until the path from here is in
+        refine_in_slices();
         out.global_time += seconds_since(t1);
-        how = steer();
+        searching = refined.refining() && !refined.valid();
+        if (searching) {
+          how = Steer{};
+          how.ref.carrot = waypoint_carrot();
+        } else {
+          how = steer();
+        }
       }
     }
     const PathReference& ref = how.ref;
@@ -574,7 +748,9 @@ struct NavigatorCore::Impl {
       // the chair's limits, then the bumper.
       const auto t0 = Clock::now();
       Command desired;
-      if (ref.pivot) {
+      if (searching) {
+        desired = braking(last_command);
+      } else if (ref.pivot) {
         desired = pivot_command(ref.turn);
       } else if (how.creep > 0.0) {
         // Straight on to the pivot's spot, slowing to stop on it (see Steer::creep).
@@ -606,9 +782,10 @@ struct NavigatorCore::Impl {
         }
       }
       out.tracked = ref.pivot || how.track;
+      out.searching = refined.refining();
       out.local_time = seconds_since(t0);
       cmd = unicycle.limit(desired, last_command, params.dt);
-      if (params.smooth_velocity)
+      if (params.smooth_velocity && !searching)
         cmd = unicycle.clamp(smoother.smooth(cmd, last_command, params.dt));
       if (how.track && !ref.pivot && params.tight_guard) {
         cmd = keep_clear(map.perceived(), footprint, unicycle, pose, cmd, last_command, params.dt,

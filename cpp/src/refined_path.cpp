@@ -121,51 +121,50 @@ bool RefinedPath::blocks_ahead() {
   return false;
 }
 
-bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
-                         bool last_word) {
-  if (!active_) return false;
-  goal_ = goal;
+RefinedPath::Target RefinedPath::target_of(const std::vector<Vec2>& path, const Vec2& goal) const {
   // The target: the first path point at least `horizon` of arc length ahead, else the goal.
-  Vec2 target = goal;
-  ends_at_goal_ = true;
+  Target t{goal, true, 0.0};
   double s = 0.0;
   std::size_t end = path.size();
   for (std::size_t k = 1; k < path.size(); ++k) {
     s += (path[k] - path[k - 1]).norm();
     if (s >= params_.horizon && k + 1 < path.size()) {
-      target = path[k];
-      ends_at_goal_ = false;
+      t.point = path[k];
+      t.ends_at_goal = false;
       end = k;
       break;
     }
   }
-  tail_ = 0.0;
-  for (std::size_t k = end; k + 1 < path.size(); ++k) tail_ += (path[k + 1] - path[k]).norm();
+  for (std::size_t k = end; k + 1 < path.size(); ++k) t.tail += (path[k + 1] - path[k]).norm();
+  return t;
+}
+
+FootprintPath RefinedPath::from_nearby(const Pose2& pose, const Vec2& target,
+                                       FootprintPath pinned) const {
+  // The raster blocks whole cells, so a chair a few centimetres from an obstacle can overlap
+  // its cell, or come within the sweep margin of one: search from the nearest pose a little
+  // way off that keeps the margin instead (the tracker steers back onto the path from where
+  // the chair really is). The nearest such pose may be pinned too (no heading bin it can
+  // pivot to keeps the margin): then the next, until one is not (each such try fails at its
+  // roots, at once).
+  const double margin = search_.params().sweep_margin;
+  for (double d : {0.03, 0.06, 0.1, 0.15}) {
+    for (int i = 0; i < 8; ++i) {
+      const double a = pose.theta + kPi + i * kPi / 4.0;  // straight back first
+      const Pose2 from(pose.x + d * std::cos(a), pose.y + d * std::sin(a), pose.theta);
+      if (search_.collides(from, margin)) continue;
+      pinned = search_.plan(from, target);
+      if (!pinned.pinned) return pinned;
+    }
+  }
+  return pinned;
+}
+
+void RefinedPath::adopt(FootprintPath result, const Target& t, const Pose2& pose) {
   ++searches_;
-  last_ = search_.plan(pose, target);
-  if (last_.pinned) {
-    // The raster blocks whole cells, so a chair a few centimetres from an obstacle can overlap
-    // its cell, or come within the sweep margin of one: search from the nearest pose a little
-    // way off that keeps the margin instead (the tracker steers back onto the path from where
-    // the chair really is). The nearest such pose may be pinned too (no heading bin it can
-    // pivot to keeps the margin): then the next, until one is not (each such try fails at its
-    // roots, at once).
-    const double margin = search_.params().sweep_margin;
-    [&] {
-      for (double d : {0.03, 0.06, 0.1, 0.15}) {
-        for (int i = 0; i < 8; ++i) {
-          const double a = pose.theta + kPi + i * kPi / 4.0;  // straight back first
-          const Pose2 from(pose.x + d * std::cos(a), pose.y + d * std::sin(a), pose.theta);
-          if (search_.collides(from, margin)) continue;
-          last_ = search_.plan(from, target);
-          if (!last_.pinned) return;
-        }
-      }
-    }();
-  }
-  if (!last_.found && last_word && last_.reason.rfind("exhausted", 0) == 0) {
-    last_ = search_.plan_tight(pose, target);
-  }
+  ends_at_goal_ = t.ends_at_goal;
+  tail_ = t.tail;
+  last_ = std::move(result);
   valid_ = last_.found;
   failed_ = !valid_;
   if (failed_) failed_at_ = pose;
@@ -179,7 +178,55 @@ bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const
     along_[k] = along_[k - 1] + (b.position() - a.position()).norm();
     turned_[k] = turned_[k - 1] + std::abs(angle_difference(b.theta, a.theta));
   }
+}
+
+bool RefinedPath::refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
+                         bool last_word) {
+  if (!active_) return false;
+  goal_ = goal;
+  const Target t = target_of(path, goal);
+  FootprintPath result = search_.plan(pose, t.point);  // (drops a search in slices)
+  if (result.pinned) result = from_nearby(pose, t.point, std::move(result));
+  if (!result.found && last_word && result.reason.rfind("exhausted", 0) == 0) {
+    result = search_.plan_tight(pose, t.point);
+  }
+  adopt(std::move(result), t, pose);
   return valid_;
+}
+
+bool RefinedPath::begin_refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
+                               std::size_t budget, bool last_word) {
+  if (!active_) return true;
+  goal_ = goal;
+  pending_ = target_of(path, goal);
+  pending_pose_ = pose;
+  pending_last_word_ = last_word;
+  search_.begin(pose, pending_.point);
+  return resume_refine(budget);
+}
+
+bool RefinedPath::resume_refine(std::size_t budget) {
+  if (!search_.searching()) throw InvalidArgument("resume_refine: no search begun");
+  if (!search_.resume(budget)) return false;
+  FootprintPath result = search_.take();
+  if (result.pinned) result = from_nearby(pending_pose_, pending_.point, std::move(result));
+  if (!result.found && pending_last_word_ && result.reason.rfind("exhausted", 0) == 0) {
+    pending_last_word_ = false;
+    search_.begin_tight(pending_pose_, pending_.point);  // (the next slice runs it)
+    return false;
+  }
+  if (result.found) {
+    // Cells blocked between the slices were not there for the nodes expanded before them.
+    for (const Pose2& q : result.poses) {
+      if (!search_.collides(q)) continue;
+      result.found = false;
+      result.reason = "blocked while searching";
+      result.poses.clear();
+      break;
+    }
+  }
+  adopt(std::move(result), pending_, pending_pose_);
+  return true;
 }
 
 std::vector<Cell> RefinedPath::impassable(const std::vector<Cell>& path) const {

@@ -2703,7 +2703,7 @@ class NavigatorParams:
         ...
     def __init__(self, *args, **kwargs) -> None:
         """
-        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_turn_acceleration, tight_heading_lead, tight_guard, tight_slow_ahead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
+        Keyword arguments (or positional, in this order): dt, limits, integration, goal_tolerance, waypoint_radius, max_time, use_global_planner, inflation_radius, inflation_margin, line_of_sight, cost_weight, cost_scaling_factor, cost_radius, refine_path, follow_refined_path, refine_divergence, refine_horizon, refine_subdivision, search_budget, lookahead, waypoint_lookahead, fine_grid_resolution, track_tight, tight_clearance, tight_speed, tight_acceleration, tight_turn_acceleration, tight_heading_lead, tight_guard, tight_slow_ahead, switch_on_line_of_sight, safety_stop, recovery, progress_distance, progress_timeout, recovery_after, allow_reverse_recovery, reverse_speed, reverse_distance, recovery_wait, smooth_velocity, smoother. Each value is checked; the whole is validated (ValueError naming the field).
         """
     def __reduce__(self) -> tuple[typing.Any, tuple[type, dict]]:
         ...
@@ -2934,6 +2934,14 @@ class NavigatorParams:
     def safety_stop(self, arg1: typing.Any) -> None:
         ...
     @property
+    def search_budget(self) -> int:
+        """
+        a step's share of a footprint search [expansions]; longer ones go on in the next steps, the chair braking when it has no path to follow (0: all within one step)
+        """
+    @search_budget.setter
+    def search_budget(self, arg1: typing.Any) -> None:
+        ...
+    @property
     def smooth_velocity(self) -> bool:
         """
         pass commands through the velocity smoother (acceleration and jerk limits)
@@ -3077,6 +3085,11 @@ class NavStep:
     @property
     def safety_stop(self) -> bool:
         ...
+    @property
+    def searching(self) -> bool:
+        """
+        a footprint search runs in slices (search_budget); without a path to follow the chair brakes to a stop
+        """
     @property
     def status(self) -> str:
         ...
@@ -3620,6 +3633,14 @@ class FootprintSearch:
         ...
     def __repr__(self) -> str:
         ...
+    def begin(self, start: Pose2, goal: typing.Any, heuristic: typing.Any = None) -> None:
+        """
+        ``plan()`` in slices, for a control loop that gives a long search a bounded share of each period: sets the search up (arguments as ``plan()``); ``resume(budget)`` runs it on, ``take()`` hands over the FootprintPath. The same expansions in the same order as ``plan()`` on an unchanged grid; cells blocked by ``update_cells`` between slices count from the next expansion on (check the path taken). ``plan()`` drops a search begun.
+        """
+    def cancel(self) -> None:
+        """
+        Drops the search begun.
+        """
     def collides(self, pose: Pose2) -> bool:
         """
         True iff the footprint at ``pose`` overlaps a blocked cell square or leaves the grid.
@@ -3648,9 +3669,17 @@ class FootprintSearch:
         FootprintPath
             Releases the GIL while searching. ValueError before ``set_grid`` or for bad arguments.
         """
+    def resume(self, budget: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        """
+        Expands at most ``budget`` more nodes of the search begun; True once it has ended. ValueError when none was begun (or it was taken or dropped).
+        """
     def set_grid(self, obstacles: OccupancyGrid) -> None:
         """
         The raw occupancy grid (not inflated): builds the distance transform and row counts. With params.collision_subdivision n > 1 it is the collision raster, n times finer per axis than the search lattice (``grid``); its shape must be a multiple of n.
+        """
+    def take(self) -> FootprintPath:
+        """
+        The FootprintPath of the search begun, once ``resume`` returned True (ValueError before).
         """
     def update_cells(self, cells: typing.Any) -> None:
         """
@@ -3675,6 +3704,11 @@ class FootprintSearch:
     def params(self) -> FootprintSearchParams:
         """
         A copy of the params.
+        """
+    @property
+    def searching(self) -> bool:
+        """
+        A search was begun and not yet taken or dropped (it may have ended).
         """
 def _footprint(arg0: str, arg1: typing.SupportsFloat | typing.SupportsIndex, arg2: typing.SupportsFloat | typing.SupportsIndex, arg3: typing.SupportsFloat | typing.SupportsIndex) -> Footprint:
     ...

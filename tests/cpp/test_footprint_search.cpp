@@ -572,7 +572,10 @@ TEST(FootprintSearch, ASearchInSlicesKeepsToItsContract) {
   EXPECT_EQ(search.take().reason, "start pose collides");
   // Bad input as plan().
   testing::expect_throw_message(
-      [&] { search.begin({std::nan(""), 1.3, 0.0}, {4.5, 4.0}); }, "start");
+      [&] {
+        search.begin({std::nan(""), 1.3, 0.0}, {4.5, 4.0});
+      },
+      "start");
   search.begin({1.5, 1.3, 0.0}, {4.5, 4.0});
   search.cancel();
   EXPECT_FALSE(search.searching());

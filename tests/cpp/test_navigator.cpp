@@ -672,6 +672,46 @@ TEST(Navigator, TracksTheFootprintPathThroughATightDoor) {
   EXPECT_LE(sharp, 3);
 }
 
+TEST(Navigator, ALongSearchRunsInSlicesWhileTheChairBrakesToWhereItStarts) {
+  // The wall with the 0.9 m door is not on the prior map: the chair drives north toward it, the
+  // sensor finds it, and the search through the door (thousands of expansions) goes on over
+  // several steps at a share of 200 expansions per step (9 700 in all). Meanwhile the chair brakes
+  // at tight_acceleration (never faster, never backwards) and stands still once stopped; the run
+  // arrives as with whole searches.
+  World w;
+  w.add_box({-3.95, 0.5}, {7.0, 0.2}, 0.0, /*known=*/false);
+  w.add_box({3.95, 0.5}, {7.0, 0.2}, 0.0, /*known=*/false);
+  NavigatorParams p = fine_params();
+  p.search_budget = 200;
+  Navigator nav(w, kBounds, 0.05, Footprint::rectangle(), Pose2(0.8, -3.5, kPi / 2), {0.8, 3.0},
+                std::make_unique<PursuitPlanner>(), sensor(), p);
+  EXPECT_EQ(nav.run(), NavStatus::Reached) << nav.core().reason();
+  const auto& s = nav.samples();
+  const double dv = p.tight_acceleration * p.dt;
+  int searching = 0, braking = 0;
+  for (std::size_t k = 1; k < s.size(); ++k) {
+    if (!s[k].searching) continue;
+    ++searching;
+    const Command& c = s[k].command;
+    const Command& last = s[k - 1].command;
+    EXPECT_GE(c.v, 0.0) << k;
+    EXPECT_LE(c.v, last.v + 1e-12) << k;                              // never speeds up
+    if (!s[k].safety_stop) EXPECT_GE(c.v, last.v - dv - 1e-12) << k;  // gently, bumper aside
+    braking += c.v < last.v;
+    if (last.v == 0.0) EXPECT_EQ(c.v, 0.0) << k;
+  }
+  EXPECT_GT(searching, 0);
+  EXPECT_GT(braking, 0);  // it was driving when a search ran long
+  expect_within_limits(nav);
+  for (const NavSample& q : s) EXPECT_GT(q.clearance, 0.0);
+  // The same run with every search whole arrives too, without a step of searching.
+  p.search_budget = 0;
+  Navigator whole(w, kBounds, 0.05, Footprint::rectangle(), Pose2(0.8, -3.5, kPi / 2), {0.8, 3.0},
+                  std::make_unique<PursuitPlanner>(), sensor(), p);
+  EXPECT_EQ(whole.run(), NavStatus::Reached) << whole.core().reason();
+  for (const NavSample& q : whole.samples()) EXPECT_FALSE(q.searching);
+}
+
 TEST(Navigator, NoPathOnTheInflatedGridIsCheckedWithTheTrueOutline) {
   // An inflation radius wider than half the door closes it for D* Lite, but the chair's outline
   // passes: the chair follows the footprint search's path.

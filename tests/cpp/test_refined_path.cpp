@@ -86,6 +86,58 @@ TEST(RefinedPath, AWideGapIsNotImpassableAndTheRefinedPathIsCollisionFree) {
   EXPECT_LT((refined.poses().back().position() - Vec2(5.5, 1.5)).norm(), 0.4 + 1e-9);
 }
 
+TEST(RefinedPath, ASearchInSlicesFollowsWhatRefineFindsAndChecksTheCellsSensedMeanwhile) {
+  const OccupancyGrid g = wall_with_gap(0.9);
+  const std::vector<Vec2> path = centres(g, straight_path(g));
+  const Pose2 start(0.8, 1.5, 0.3);
+  RefinedPath whole(Footprint::rectangle(), g, {});
+  ASSERT_TRUE(whole.refine(start, path, {5.5, 1.5})) << whole.last().reason;
+  RefinedPath sliced(Footprint::rectangle(), g, {});
+  testing::expect_throw_message([&] { sliced.resume_refine(10); }, "no search begun");
+  int slices = 1;
+  if (!sliced.begin_refine(start, path, {5.5, 1.5}, 20)) {
+    EXPECT_TRUE(sliced.refining());
+    EXPECT_FALSE(sliced.valid());  // nothing to follow yet
+    EXPECT_EQ(sliced.searches(), 0u);
+    while (!sliced.resume_refine(20)) ++slices;
+  }
+  EXPECT_GT(slices, 3);
+  EXPECT_FALSE(sliced.refining());
+  EXPECT_TRUE(sliced.valid());
+  EXPECT_EQ(sliced.searches(), 1u);
+  ASSERT_EQ(sliced.poses().size(), whole.poses().size());
+  for (std::size_t i = 0; i < whole.poses().size(); ++i) {
+    EXPECT_EQ(sliced.poses()[i].x, whole.poses()[i].x);
+    EXPECT_EQ(sliced.poses()[i].theta, whole.poses()[i].theta);
+  }
+  EXPECT_EQ(sliced.remaining(), whole.remaining());
+  // A cell blocked between two slices where nodes expanded before it lie (here under the start
+  // itself, the first pose of every path): the path found through it is none ("blocked while
+  // searching"), and the search is tried again as a failed one is.
+  RefinedPath late(Footprint::rectangle(), g, {});
+  ASSERT_FALSE(late.begin_refine(start, path, {5.5, 1.5}, 20));
+  EXPECT_FALSE(late.resume_refine(20));
+  late.add_obstacles({g.world_to_cell({start.x + 0.2, start.y})});
+  while (!late.resume_refine(20)) {
+  }
+  EXPECT_FALSE(late.valid());
+  EXPECT_EQ(late.last().reason, "blocked while searching");
+  EXPECT_TRUE(late.needs_refresh({start.x + 0.3, start.y, start.theta}));
+  // A search under way runs from where it began: the chair that has since moved or turned by
+  // the retry distance or turn has left it behind (and one that ended is behind no one).
+  ASSERT_FALSE(sliced.begin_refine(start, path, {5.5, 1.5}, 20));
+  EXPECT_FALSE(sliced.search_left_behind({start.x + 0.2, start.y, start.theta + 0.2}));
+  EXPECT_TRUE(sliced.search_left_behind({start.x - 0.26, start.y, start.theta}));
+  EXPECT_TRUE(sliced.search_left_behind({start.x, start.y, start.theta - 0.26}));
+  while (!sliced.resume_refine(200)) {
+  }
+  EXPECT_FALSE(sliced.search_left_behind({start.x - 1.0, start.y, start.theta}));
+  // refine() drops a search in slices.
+  ASSERT_FALSE(sliced.begin_refine(start, path, {5.5, 1.5}, 20));
+  EXPECT_TRUE(sliced.refine(start, path, {5.5, 1.5}));
+  EXPECT_FALSE(sliced.refining());
+}
+
 TEST(RefinedPath, AFailedSearchIsTriedAgainOnceTheChairHasMovedOn) {
   // Nose 3 cm from the room's east wall: the chair can neither drive on nor pivot, so a search
   // back west fails. It is not repeated where it failed, only once the chair has moved

@@ -131,3 +131,47 @@ def test_a_finer_collision_raster_passes_a_gap_the_coarse_one_closes():
         fine.set_grid(cn.OccupancyGrid(np.zeros((61, 120), dtype=bool), resolution=0.025))
     with pytest.raises(ValueError, match=r"collision_subdivision must be in \[1, 16\], got 0"):
         cn.FootprintSearchParams(collision_subdivision=0)
+
+
+def test_a_search_in_slices_finds_what_plan_finds(door_grid):
+    # Seeded starts and goals in the corridor and the room: the path, its cost and the expansions
+    # are plan()'s for any budget, and it takes at least expanded / budget slices.
+    rng = np.random.default_rng(3)
+    fp = cn.Footprint.rectangle()
+    whole, sliced = cn.FootprintSearch(fp), cn.FootprintSearch(fp)
+    whole.set_grid(door_grid)
+    sliced.set_grid(door_grid)
+    several = 0
+    for _ in range(12):
+        start = cn.Pose2(rng.uniform(1.2, 6.8), rng.uniform(1.1, 1.5), rng.uniform(-math.pi, math.pi))
+        goal = (rng.uniform(3.2, 5.8), rng.uniform(3.2, 4.8))
+        want = whole.plan(start, goal)
+        budget = int(rng.integers(1, 100))
+        sliced.begin(start, goal)
+        assert sliced.searching
+        slices = 1
+        while not sliced.resume(budget):
+            slices += 1
+        got = sliced.take()
+        assert not sliced.searching
+        assert (got.found, got.reason, got.expanded, got.cost) == (
+            want.found, want.reason, want.expanded, want.cost)
+        np.testing.assert_array_equal(got.poses, want.poses)
+        assert slices * budget >= got.expanded
+        several += slices > 2
+    assert several >= 4  # 6 of the 12 run in three slices or more
+    with pytest.raises(ValueError, match="budget must be at least 0, got -1"):
+        sliced.resume(-1)
+    with pytest.raises(ValueError, match="no search begun"):
+        sliced.resume(10)
+    sliced.begin(cn.Pose2(1.5, 1.3, 0.0), (4.5, 4.0))
+    with pytest.raises(ValueError, match="has not ended"):
+        sliced.take()
+    sliced.plan(cn.Pose2(1.5, 1.3, 0.0), (4.5, 4.0))  # drops it
+    assert not sliced.searching
+
+
+def test_navigator_search_budget_is_checked():
+    assert cn.NavigatorParams().search_budget == 3000
+    with pytest.raises(ValueError, match="search_budget must be at least 0, got -5"):
+        cn.NavigatorParams(search_budget=-5)

@@ -324,6 +324,7 @@ NAVIGATOR_VALUES = {
     "refine_divergence": 0.7,
     "refine_horizon": 5.0,
     "refine_subdivision": 3,
+    "search_budget": 1500,
     "lookahead": 1.2,
     "fine_grid_resolution": 0.2,
     "track_tight": False,

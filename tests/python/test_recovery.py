@@ -123,14 +123,14 @@ def test_without_recoveries_it_still_says_why_it_stopped():
 
 
 def test_a_stall_where_the_footprint_search_failed_says_so():
-    # clutter-200/025, pure pursuit: a scan closes the refined path in a tight gap, and every
-    # search from there ends exhausted; pure pursuit, steered to a D* way-point the outline
-    # cannot reach, stands 2.5 cm from a post until the stall check. The reason names the
-    # search's verdict, not only the recoveries tried.
-    run = cn.simulate(worlds.world("clutter-200/025"), planner="pure-pursuit", seed=0,
+    # doors-200/061, the potential field: in a door off the corridor every search from where the
+    # chair stands ends exhausted, and the recoveries (a reverse among them) do not get it out.
+    # The reason names the search's verdict, not only the recoveries tried. (clutter-200/025 with
+    # pure pursuit showed this until the searches ran in slices; it arrives now.)
+    run = cn.simulate(worlds.world("doors-200/061"), planner="potential-field", seed=0,
                       max_time=120)
     assert run.status == "stuck"
-    assert run.reason.startswith("no progress for 30 s at (")
+    assert run.reason.startswith("no progress for ")
     assert run.reason.endswith("; the last footprint search found no path: exhausted: no way "
                                "through")
 
@@ -191,12 +191,12 @@ def test_no_path_is_not_claimed_where_only_the_sweep_margin_closes_the_way():
 
 
 def test_a_search_pinned_where_the_chair_stands_backs_out_before_no_path():
-    # clutter-200/003: the chair ends close to a post, and on the search's raster no heading it
+    # clutter-200/079: the chair ends close to a post, and on the search's raster no heading it
     # could turn to keeps 5 mm. That says nothing about a way to the goal: the chair backs up
     # along its trajectory, searches again and arrives. Without reversing the run ends no_path,
-    # naming the pinned start. (clutter-200/143 showed this until the chair drove on to its
-    # pivots' spots: it is no longer pinned there.)
-    scn = worlds.world("clutter-200/003")
+    # naming the pinned start. (clutter-200/143 and then clutter-200/003 showed this until the
+    # chair drove on to its pivots' spots and the searches ran in slices.)
+    scn = worlds.world("clutter-200/079")
     run = cn.simulate(scn, planner="pso", seed=0, max_time=120)
     assert run.status == "reached", run.reason
     assert run.metrics["reversals"] >= 1

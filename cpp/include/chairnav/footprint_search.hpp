@@ -159,6 +159,8 @@ class FootprintSearch {
   /// expanded are not checked again: check the path taken against the grid). Any plan() or
   /// plan_tight() drops a search begun here (they share the search state). Throws as plan().
   void begin(const Pose2& start, const Vec2& goal, const std::vector<float>* heuristic = nullptr);
+  /// plan_tight() in slices, as begin().
+  void begin_tight(const Pose2& start, const Vec2& goal);
   /// Throws InvalidArgument when no search was begun (or it was taken or dropped).
   bool resume(std::size_t budget);
   /// Whether a search was begun and not yet taken or dropped (it may have ended).
@@ -257,7 +259,7 @@ class FootprintSearch {
   // Set-up (the goal region, the heuristic, the roots); ends the job at once when it must.
   void start_job(const Pose2& start, const Vec2& goal, const std::vector<float>* heuristic,
                  bool tight_everywhere) const;
-  bool run_job(std::size_t budget) const;  // true once the job has ended
+  bool run_job(std::size_t budget) const;        // true once the job has ended
   long long job_cell(double x, double y) const;  // window cell index, -1 outside
   void settle(long long cell) const;             // the lazy 2-D Dijkstra up to `cell`
   double h_of(double x, double y, long long cell) const;

@@ -35,7 +35,8 @@ struct NavSample {
   double global_time{0.0};  ///< map update and D* Lite time spent in this step [s]
   bool safety_stop{false};  ///< the planner's command was replaced by the safety stop
   RecoveryKind recovery{RecoveryKind::None};  ///< the recovery behaviour that gave the command
-  bool tracked{false};  ///< the navigator tracked the refined path (NavStep::tracked)
+  bool tracked{false};    ///< the navigator tracked the refined path (NavStep::tracked)
+  bool searching{false};  ///< a footprint search ran in slices (NavStep::searching)
 };
 
 /// The closed loop. The local planner and D* Lite see only the perceived world: the known

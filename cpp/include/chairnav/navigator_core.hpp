@@ -118,6 +118,20 @@ struct NavigatorParams {
   /// cells. 1: the map's raster; 0 (the default): automatic, cells at most 4 % of the footprint's
   /// width (2 for the 1.1 x 0.7 m chair on 5 cm cells, 4 for the 0.33 m wide field-test robot).
   int refine_subdivision{0};
+  /// A control step's share of a footprint search [expansions, about 3 us each here; a search
+  /// capped at 200 000 took 0.5-0.7 s in one step]. A search that needs more goes on in the next
+  /// steps (FootprintSearch::begin): the searches after a scan blocked the path or changed the
+  /// D* Lite path (also during a recovery), of a path running short, after a pivot made off its
+  /// spot and in the re-plan recovery, the rounds after one, and the footprint-only mode's. With
+  /// a refined path to follow meanwhile the chair drives on along it, a recovery drives on as it
+  /// would; otherwise the chair brakes at tight_acceleration on its arc (the bumper still
+  /// watching) and the search runs from the pose it will stop at, so that the path found starts
+  /// where it stands. No recovery starts while a search runs, and a stall is judged once it has
+  /// ended (progress_timeout counts the time; at most 10 s late). Still whole within one step: the
+  /// constructor's first plan, the retry when a pivot on the path has no room, the search after
+  /// backing out, and the search to the goal when D* Lite finds no way. 0: every search within one
+  /// step.
+  int search_budget{3000};
   /// Tight passages (path_tracker.hpp): where the refined path's outline, grown by
   /// tight_clearance, meets an obstacle within 1 m ahead of the chair (or 0.3 m behind), or the
   /// path turns on the spot within 1 m, the navigator tracks that path itself at up to
@@ -208,6 +222,9 @@ struct NavStep {
   /// The navigator tracked the refined path itself (a tight passage or a pivot on the path)
   /// instead of asking the local planner.
   bool tracked{false};
+  /// A footprint search runs in slices (NavigatorParams::search_budget); without a refined path
+  /// to follow the chair brakes to a stop where the search starts.
+  bool searching{false};
   double local_time{0.0};   ///< the local planner's compute time [s]
   double global_time{0.0};  ///< map update and D* Lite time [s]
 };

@@ -102,6 +102,28 @@ class RefinedPath {
   /// navigator ends a run no_path.
   bool refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
               bool last_word = false);
+  /// refine() in slices of at most `budget` expansions each
+  /// (FootprintSearch::begin), so that a control step can bound its share of a long search:
+  /// begin_refine() sets the search up and runs the first slice, resume_refine() the next. Each
+  /// returns true once the search has ended; valid(), last() and searches() then tell its outcome
+  /// as after refine(). Until then the path followed stays as it was (valid() unless a scan blocks
+  /// it). A path found is checked against the cells scans blocked meanwhile: one that meets them
+  /// counts as none, "blocked while searching". A pinned start falls back to refine()'s nearby
+  /// starts within the last slice; `last_word`'s search at the escape margin runs in slices
+  /// after the first. refine() drops a search begun here; resume_refine() without one throws
+  /// InvalidArgument. Inactive: begin_refine() ends at once, finding nothing.
+  bool begin_refine(const Pose2& pose, const std::vector<Vec2>& path, const Vec2& goal,
+                    std::size_t budget, bool last_word = false);
+  bool resume_refine(std::size_t budget);
+  /// The footprint at `pose` keeps the search's escape margin from every cell it knows blocked:
+  /// a start the search does not refuse at once (one within the sweep margin escapes at the
+  /// escape margin).
+  bool clear_at(const Pose2& pose) const {
+    return active_ && !search_.collides(pose, search_.params().escape_margin);
+  }
+  /// A search begun by begin_refine() has not ended yet.
+  bool refining() const { return search_.searching(); }
+  void cancel_refine() { search_.cancel(); }
   /// Cells of the D* path ahead (within the horizon) where no heading fits the footprint, grown
   /// into the neighbouring free cells of the same gap: truly impassable for the chair's axle.
   std::vector<Cell> impassable(const std::vector<Cell>& path) const;
@@ -156,13 +178,34 @@ class RefinedPath {
   /// or has left it by more than `off_path` [m]; or the last search failed and the chair has
   /// since moved kRetryDistance or turned kRetryTurn from where it was then.
   bool needs_refresh(const Pose2& pose, double off_path = 0.4) const;
+  /// A search begun by begin_refine() runs from a pose the chair has since left by
+  /// kRetryDistance or kRetryTurn (a recovery drives while it runs).
+  bool search_left_behind(const Pose2& pose) const {
+    return refining() &&
+           ((pose.position() - pending_pose_.position()).norm() >= kRetryDistance ||
+            std::abs(angle_difference(pose.theta, pending_pose_.theta)) >= kRetryTurn);
+  }
   static constexpr double kRetryDistance = 0.25;  ///< [m]
   static constexpr double kRetryTurn = 0.25;      ///< [rad]
   void invalidate() { valid_ = false; }
 
  private:
   static FootprintSearchParams search_params(const RefinementParams& p);
-  bool blocks_ahead();  // a pose of the path ahead collides: invalidates it
+  // Where a search aims: a point of the D* path `horizon` ahead (or the goal), and the D* path's
+  // length beyond it [m].
+  struct Target {
+    Vec2 point{0.0, 0.0};
+    bool ends_at_goal{true};
+    double tail{0.0};
+  };
+  Target target_of(const std::vector<Vec2>& path, const Vec2& goal) const;
+  // The search again from poses a little way off a pinned start (see refine()).
+  FootprintPath from_nearby(const Pose2& pose, const Vec2& target, FootprintPath pinned) const;
+  void adopt(FootprintPath result, const Target& t, const Pose2& pose);  // a search's outcome
+  Target pending_;                 // the search in slices: its target,
+  Pose2 pending_pose_;             // and where it started
+  bool pending_last_word_{false};  // the search at the escape margin is still to come
+  bool blocks_ahead();             // a pose of the path ahead collides: invalidates it
   RefinementParams params_;
   bool active_{false};
   bool valid_{false};

@@ -99,6 +99,18 @@ std::vector<float> heuristic_from(const py::handle& obj, const OccupancyGrid& gr
   return std::vector<float>(a.data(), a.data() + a.size());
 }
 
+// plan()'s and begin()'s arguments: the goal, and the caller's heuristic (None: the search's own).
+struct PlanArgs {
+  PlanArgs(const LockedSearch& s, const py::object& goal_obj, const py::object& heuristic)
+      : goal(vec2_from(goal_obj, "goal")), given(!heuristic.is_none()) {
+    if (given) h = heuristic_from(heuristic, s.search.grid());
+  }
+  const std::vector<float>* heuristic() const { return given ? &h : nullptr; }
+  Vec2 goal;
+  bool given;
+  std::vector<float> h;
+};
+
 }  // namespace
 
 void bind_footprint_search(py::module_& m) {
@@ -192,12 +204,8 @@ params : FootprintSearchParams
           "plan",
           [](LockedSearch& s, const Pose2& start, const py::object& goal,
              const py::object& heuristic) {
-            const Vec2 g = vec2_from(goal, "goal");
-            std::vector<float> h;
-            const bool have_h = !heuristic.is_none();
-            if (have_h) h = heuristic_from(heuristic, s.search.grid());
-            return s.run(
-                [&](FootprintSearch& f) { return f.plan(start, g, have_h ? &h : nullptr); });
+            const PlanArgs a(s, goal, heuristic);
+            return s.run([&](FootprintSearch& f) { return f.plan(start, a.goal, a.heuristic()); });
           },
           py::arg("start"), py::arg("goal"), py::arg("heuristic") = py::none(),
           R"doc(
@@ -223,11 +231,8 @@ FootprintPath
           "begin",
           [](LockedSearch& s, const Pose2& start, const py::object& goal,
              const py::object& heuristic) {
-            const Vec2 g = vec2_from(goal, "goal");
-            std::vector<float> h;
-            const bool have_h = !heuristic.is_none();
-            if (have_h) h = heuristic_from(heuristic, s.search.grid());
-            s.run([&](FootprintSearch& f) { f.begin(start, g, have_h ? &h : nullptr); });
+            const PlanArgs a(s, goal, heuristic);
+            s.run([&](FootprintSearch& f) { f.begin(start, a.goal, a.heuristic()); });
           },
           py::arg("start"), py::arg("goal"), py::arg("heuristic") = py::none(),
           "``plan()`` in slices, for a control loop that gives a long search a bounded share of "

@@ -496,7 +496,8 @@ struct NavigatorCore::Impl {
   int search_restarts{0};  // searches of one sliced re-search found blocked by the scans since
 
   // Begins slice_job's search; true when it has ended already. From the chair's pose, with this
-  // step's share of the work, while it stands; from where braking() will stop it otherwise (after
+  // step's share of the work, while it stands, has a path to follow or a recovery drives it; from
+  // where braking() will stop it otherwise (after
   // trying this step's share from here: most searches need no more), or from here where that
   // pose is one the search would refuse (closer than the escape margin to a known cell; the
   // chair stops a few centimetres on, and the tracker steers back onto the path).
@@ -512,8 +513,8 @@ struct NavigatorCore::Impl {
         sliced_this_step ? 0 : static_cast<std::size_t>(params.search_budget);
     // With a path to follow meanwhile (a refresh, a re-plan the path ahead survived) the chair
     // drives on along it, and the path found starts where the search did, on that path behind
-    // the chair (RefinedPath::locate finds where it is on it).
-    // So does a recovery (it drives itself meanwhile: a reverse, a pivot, a wait).
+    // the chair (RefinedPath::locate finds where it is on it). A recovery drives on as it would
+    // (a reverse, a pivot, a wait; search_left_behind restarts a search it has driven from).
     const bool from_here = (last_command.v == 0.0 && last_command.w == 0.0) || refined.valid() ||
                            recovery.active() != RecoveryKind::None;
     if (from_here || budget > 0) {
@@ -527,8 +528,8 @@ struct NavigatorCore::Impl {
   }
 
   // The next slice of a search in slices; once it ends, the rest of refine() from its outcome. A
-  // path the scans blocked meanwhile is searched for again from here (the chair stands, or nearly:
-  // the scans change little), at most twice; then at once.
+  // path the scans blocked meanwhile is searched for again from here, at most twice; then it
+  // counts as a failed search (retried once the chair has moved on, RefinedPath::needs_refresh).
   void continue_search() {
     if (sliced_this_step) return;
     if (!refined.resume_refine(static_cast<std::size_t>(params.search_budget))) return;
@@ -661,8 +662,8 @@ struct NavigatorCore::Impl {
     }
     // 3. Stalled? The next recovery of the cycle (a re-plan happens at once).
     RecoveryKind kind = RecoveryKind::None;
-    // (Not while a search runs in slices: the chair stands still for it, and the re-plan's
-    // search is under way.)
+    // (Not while a search runs in slices: the chair follows the path it has or brakes for the
+    // new one, and a re-plan's search is under way.)
     if (!refined.refining() && recovery.due(t)) {
       kind = recovery.start(t, pose.position());
       if (kind == RecoveryKind::Replan) {
@@ -685,13 +686,8 @@ struct NavigatorCore::Impl {
     // Path following: the carrot on the refined path (or a pivot it makes here), else the
     // current way-point.
     // Without a path to follow, the chair brakes while a search runs in slices.
-    bool searching = refined.refining() && !refined.valid();
-    Steer how;
-    if (searching) {
-      how.ref.carrot = waypoint_carrot();
-    } else {
-      how = steer();
-    }
+    bool searching = false;
+    Steer how = steer_unless_searching(searching);
     // A pivot made off its spot (the chair turns once within pivot_reach of it) leaves the
     // chair beside the path, whose next stretch may then pass an obstacle too close: search
     // again from where the chair stands when the stretch moved by that offset does. At most
@@ -717,13 +713,7 @@ struct NavigatorCore::Impl {
         refined.invalidate();  // the chair stands until the path from here is in
         refine_in_slices();
         out.global_time += seconds_since(t1);
-        searching = refined.refining() && !refined.valid();
-        if (searching) {
-          how = Steer{};
-          how.ref.carrot = waypoint_carrot();
-        } else {
-          how = steer();
-        }
+        how = steer_unless_searching(searching);
       }
     }
     const PathReference& ref = how.ref;
@@ -921,6 +911,16 @@ struct NavigatorCore::Impl {
       }
     }
     out.ref.pivot = false;
+    return out;
+  }
+
+  // steer(), unless a search runs in slices with no path to follow (`searching`): then the
+  // chair brakes, and the carrot is only the way-point's, for the record.
+  Steer steer_unless_searching(bool& searching) {
+    searching = refined.refining() && !refined.valid();
+    if (!searching) return steer();
+    Steer out;
+    out.ref.carrot = waypoint_carrot();
     return out;
   }
 

@@ -421,8 +421,7 @@ bool RefinedPath::needs_refresh(const Pose2& pose, double off_path) const {
   if (!valid_) {
     // A search that failed is tried again once the chair has moved on from where it failed
     // (the local planner may have straightened it in a gap that was too tight to turn in).
-    return failed_ && ((pose.position() - failed_at_.position()).norm() >= kRetryDistance ||
-                       std::abs(angle_difference(pose.theta, failed_at_.theta)) >= kRetryTurn);
+    return failed_ && moved_on(failed_at_, pose);
   }
   // A valid path is active and has at least its start pose.
   const auto& poses = last_.poses;

@@ -695,10 +695,14 @@ TEST(Navigator, ALongSearchRunsInSlicesWhileTheChairBrakesToWhereItStarts) {
     const Command& c = s[k].command;
     const Command& last = s[k - 1].command;
     EXPECT_GE(c.v, 0.0) << k;
-    EXPECT_LE(c.v, last.v + 1e-12) << k;                              // never speeds up
-    if (!s[k].safety_stop) EXPECT_GE(c.v, last.v - dv - 1e-12) << k;  // gently, bumper aside
+    EXPECT_LE(c.v, last.v + 1e-12) << k;  // never speeds up
+    if (!s[k].safety_stop) {
+      EXPECT_GE(c.v, last.v - dv - 1e-12) << k;  // gently, bumper aside
+    }
     braking += c.v < last.v;
-    if (last.v == 0.0) EXPECT_EQ(c.v, 0.0) << k;
+    if (last.v == 0.0) {
+      EXPECT_EQ(c.v, 0.0) << k;
+    }
   }
   EXPECT_GT(searching, 0);
   EXPECT_GT(braking, 0);  // it was driving when a search ran long

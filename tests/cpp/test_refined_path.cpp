@@ -239,14 +239,22 @@ TEST(RefinedPath, ObstaclesOnThePathAheadInvalidateItAndOthersDoNot) {
   EXPECT_FALSE(refined.valid());
 }
 
-TEST(RefinedPath, APivotOnThePathIsMadeWhereThePathMakesIt) {
-  // Facing away from the gap: the path starts by turning on the spot.
+// Facing away from the gap of wall_with_gap(0.9): the refined path starts by turning on the
+// spot, and `ref` is what following it from the start says.
+class PivotAtTheStart : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(refined.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
+    ref = refined.follow(start);
+    ASSERT_TRUE(ref.pivot);
+  }
   const OccupancyGrid g = wall_with_gap(0.9);
-  RefinedPath refined(Footprint::rectangle(), g, {});
-  const Pose2 start(1.0, 1.5, 3.0);
-  ASSERT_TRUE(refined.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
-  const PathReference ref = refined.follow(start);
-  ASSERT_TRUE(ref.pivot);
+  RefinedPath refined{Footprint::rectangle(), g, RefinementParams{}};
+  const Pose2 start{1.0, 1.5, 3.0};
+  PathReference ref;
+};
+
+TEST_F(PivotAtTheStart, APivotOnThePathIsMadeWhereThePathMakesIt) {
   EXPECT_EQ(ref.carrot, start.position());
   EXPECT_EQ(ref.stop, 0.0);
   EXPECT_EQ(ref.pivot_distance, 0.0);
@@ -269,13 +277,7 @@ TEST(RefinedPath, APivotOnThePathIsMadeWhereThePathMakesIt) {
   EXPECT_LT(refined.remaining(), before - 0.3 * 0.5 * std::abs(ref.turn) + 1e-9);
 }
 
-TEST(RefinedPath, APivotMadeIsNotMadeAgainWhenTheHeadingDriftsAfterIt) {
-  const OccupancyGrid g = wall_with_gap(0.9);
-  RefinedPath refined(Footprint::rectangle(), g, {});
-  const Pose2 start(1.0, 1.5, 3.0);
-  ASSERT_TRUE(refined.refine(start, centres(g, straight_path(g)), {5.5, 1.5}));
-  const PathReference ref = refined.follow(start);
-  ASSERT_TRUE(ref.pivot);
+TEST_F(PivotAtTheStart, APivotMadeIsNotMadeAgainWhenTheHeadingDriftsAfterIt) {
   ASSERT_LT(ref.pivot_end, refined.poses().size());
   EXPECT_NEAR(refined.poses()[ref.pivot_end].theta, ref.heading, 1e-12);
   // Turned, then a step on with the heading 0.1 rad off the path's (more than pivot_done):

@@ -56,9 +56,9 @@ class Recovery {
   void observe(double remaining, double t);
   /// A new plan: its way left becomes the best so far, without counting as progress.
   void rebase(double remaining) { best_ = remaining; }
-  /// The navigator is searching at `t` [s] (a footprint search in slices, the chair standing for
-  /// it): the next recovery is due `after` from the search's end at the earliest, not counting
-  /// the time spent searching. progress_timeout still counts it.
+  /// The navigator is searching at `t` [s] (a footprint search in slices): the next recovery is
+  /// due `after` from the search's end at the earliest, not counting the time spent searching.
+  /// progress_timeout still counts it.
   void hold(double t) { last_end_ = std::max(last_end_, t); }
   /// No progress for progress_timeout.
   bool stuck(double t) const;

@@ -123,7 +123,6 @@ class RefinedPath {
   }
   /// A search begun by begin_refine() has not ended yet.
   bool refining() const { return search_.searching(); }
-  void cancel_refine() { search_.cancel(); }
   /// Cells of the D* path ahead (within the horizon) where no heading fits the footprint, grown
   /// into the neighbouring free cells of the same gap: truly impassable for the chair's axle.
   std::vector<Cell> impassable(const std::vector<Cell>& path) const;
@@ -181,12 +180,15 @@ class RefinedPath {
   /// A search begun by begin_refine() runs from a pose the chair has since left by
   /// kRetryDistance or kRetryTurn (a recovery drives while it runs).
   bool search_left_behind(const Pose2& pose) const {
-    return refining() &&
-           ((pose.position() - pending_pose_.position()).norm() >= kRetryDistance ||
-            std::abs(angle_difference(pose.theta, pending_pose_.theta)) >= kRetryTurn);
+    return refining() && moved_on(pending_pose_, pose);
   }
   static constexpr double kRetryDistance = 0.25;  ///< [m]
   static constexpr double kRetryTurn = 0.25;      ///< [rad]
+  /// `to` lies kRetryDistance or more from `from`, or turned kRetryTurn or more.
+  static bool moved_on(const Pose2& from, const Pose2& to) {
+    return (to.position() - from.position()).norm() >= kRetryDistance ||
+           std::abs(angle_difference(to.theta, from.theta)) >= kRetryTurn;
+  }
   void invalidate() { valid_ = false; }
 
  private:
